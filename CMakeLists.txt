@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.13)
+
+project(PartialPreIntegration VERSION 0.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(PPI_WITH_PARAVIEW "Build against ParaView (plugin + representation); OFF: VTK only" ON)
+option(PPI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(PPI_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real datasets (../shared/data)")
+set(PPI_PSI_DIR "${CMAKE_SOURCE_DIR}/../shared/psi" CACHE PATH "Psi test vectors (../shared/psi)")
+set(PPI_SHADER_DIR "${CMAKE_SOURCE_DIR}/Shaders")
+set(BUILD_SHARED_LIBS ON)
+
+if (PPI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
+# Python must come before ParaView/VTK (VTK::Python needs Python3::Module).
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+if (PPI_WITH_PARAVIEW)
+  find_package(ParaView REQUIRED COMPONENTS RemotingViews)
+endif ()
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonMath RenderingCore RenderingVolume RenderingVolumeOpenGL2
+  RenderingOpenGL2 RenderingUI InteractionStyle TestingRendering IOXML IOLegacy FiltersCore
+  FiltersGeneral glew Python WrappingPythonCore)
+find_package(Threads REQUIRED)
+find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(ppi_warnings -Wall -Wextra)
+
+# VTK-free maths core: Psi, the exact segment integral, the table, the exact
+# reference renderer and the depth sort.
+add_library(PPICore STATIC
+  Representations/Core/ppiPsi.cxx
+  Representations/Core/ppiReference.cxx
+  Representations/Core/ppiSort.cxx)
+target_include_directories(PPICore PUBLIC "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>")
+target_link_libraries(PPICore PUBLIC Threads::Threads)
+target_compile_options(PPICore PRIVATE ${ppi_warnings})
+set_target_properties(PPICore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(PPICore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/Representations/Core>")
+install(TARGETS PPICore EXPORT PartialPreIntegration ARCHIVE DESTINATION lib)
+
+# The VTK module and its Python package `partialpreintegration`.
+vtk_module_scan(
+  MODULE_FILES     "${CMAKE_SOURCE_DIR}/Representations/vtk.module"
+  REQUEST_MODULES  PartialPreIntegration::vtkPartialPreIntegration
+  PROVIDES_MODULES ppi_modules
+  ENABLE_TESTS     OFF)
+vtk_module_build(
+  MODULES             ${ppi_modules}
+  INSTALL_EXPORT      PartialPreIntegration
+  HEADERS_DESTINATION "include/partialpreintegration"
+  CMAKE_DESTINATION   "lib/cmake/partialpreintegration"
+  LICENSE_DESTINATION "share/doc/partialpreintegration"
+  VERSION             "${PROJECT_VERSION}")
+target_compile_options(vtkPartialPreIntegration PRIVATE ${ppi_warnings})
+
+set(PPI_PYTHON_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages")
+vtk_module_wrap_python(
+  MODULES            ${ppi_modules}
+  PYTHON_PACKAGE     partialpreintegration
+  MODULE_DESTINATION "${PPI_PYTHON_DIR}"
+  LIBRARY_DESTINATION lib
+  BUILD_STATIC       OFF
+  INSTALL_HEADERS    OFF
+  TARGET             PartialPreIntegration::Python)
+file(WRITE "${CMAKE_BINARY_DIR}/${PPI_PYTHON_DIR}/partialpreintegration/__init__.py"
+  "\"\"\"Partial pre-integration volume rendering for tetrahedral grids.\"\"\"\n"
+  "from .vtkPartialPreIntegration import *  # noqa: F401,F403\n")
+install(FILES "${CMAKE_BINARY_DIR}/${PPI_PYTHON_DIR}/partialpreintegration/__init__.py"
+  DESTINATION "${PPI_PYTHON_DIR}/partialpreintegration")
+
+if (PPI_WITH_PARAVIEW AND EXISTS "${CMAKE_SOURCE_DIR}/Plugin/CMakeLists.txt")
+  add_subdirectory(Plugin)
+endif ()
+
+# build/env.sh: source it to use the build from Python, pvpython and ParaView.
+configure_file("${CMAKE_SOURCE_DIR}/Testing/env.sh.in" "${CMAKE_BINARY_DIR}/env.sh" @ONLY)
+
+include(CTest)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

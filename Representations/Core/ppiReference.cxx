@@ -1,0 +1,369 @@
+#include "ppiReference.h"
+
+#include "ppiPsi.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+namespace ppi
+{
+std::array<double, 4> TransferFunction::Evaluate(double s) const
+{
+  if (this->Nodes.empty())
+  {
+    return { 0, 0, 0, 0 };
+  }
+  if (!(s > this->Nodes.front()))
+  {
+    return this->Values.front();
+  }
+  if (s >= this->Nodes.back())
+  {
+    return this->Values.back();
+  }
+  const size_t i = std::upper_bound(this->Nodes.begin(), this->Nodes.end(), s) - this->Nodes.begin();
+  const double x0 = this->Nodes[i - 1], x1 = this->Nodes[i];
+  const double w = x1 > x0 ? (s - x0) / (x1 - x0) : 0.0;
+  std::array<double, 4> v;
+  for (int c = 0; c < 4; ++c)
+  {
+    v[c] = (1 - w) * this->Values[i - 1][c] + w * this->Values[i][c];
+  }
+  return v;
+}
+
+void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4])
+{
+  if (!(D > 0) || rgba[3] >= 1.0)
+  {
+    return;
+  }
+  // piece boundaries in segment parameter lambda in [0, 1]
+  double cuts[2] = { 0.0, 1.0 };
+  std::vector<double> lambdas;
+  if (sF != sB)
+  {
+    const double lo = std::min(sF, sB), hi = std::max(sF, sB);
+    for (double node : tf.Nodes)
+    {
+      if (node > lo && node < hi)
+      {
+        lambdas.push_back((node - sF) / (sB - sF));
+      }
+    }
+  }
+  lambdas.insert(lambdas.begin(), cuts[0]);
+  lambdas.push_back(cuts[1]);
+  std::sort(lambdas.begin(), lambdas.end());
+  std::array<double, 4> front = tf.Evaluate(sF);
+  for (size_t k = 1; k < lambdas.size(); ++k)
+  {
+    const double s1 = k + 1 == lambdas.size() ? sB : sF + lambdas[k] * (sB - sF);
+    const std::array<double, 4> back = tf.Evaluate(s1);
+    const double len = D * (lambdas[k] - lambdas[k - 1]);
+    const double transparency = 1.0 - rgba[3];
+    Segment seg{ 0, 0 };
+    for (int c = 0; c < 3; ++c)
+    {
+      seg = IntegrateSegment(front[3], back[3], len, front[c], back[c]);
+      rgba[c] += transparency * seg.Color;
+    }
+    rgba[3] += transparency * seg.Alpha;
+    front = back;
+  }
+}
+
+namespace
+{
+struct Hit
+{
+  int64_t Pixel;
+  double TIn, TOut, SIn, SOut;
+  bool operator<(const Hit& o) const
+  {
+    return this->Pixel != o.Pixel ? this->Pixel < o.Pixel : this->TIn < o.TIn;
+  }
+};
+
+void Invert4(const double m[16], double inv[16])
+{
+  // Gauss-Jordan with partial pivoting
+  double a[4][8];
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      a[i][j] = m[4 * i + j];
+      a[i][j + 4] = i == j ? 1.0 : 0.0;
+    }
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    int p = c;
+    for (int r = c + 1; r < 4; ++r)
+    {
+      if (std::abs(a[r][c]) > std::abs(a[p][c]))
+      {
+        p = r;
+      }
+    }
+    std::swap(a[c], a[p]);
+    const double d = a[c][c];
+    for (int j = 0; j < 8; ++j)
+    {
+      a[c][j] /= d;
+    }
+    for (int r = 0; r < 4; ++r)
+    {
+      if (r != c)
+      {
+        const double f = a[r][c];
+        for (int j = 0; j < 8; ++j)
+        {
+          a[r][j] -= f * a[c][j];
+        }
+      }
+    }
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      inv[4 * i + j] = a[i][j + 4];
+    }
+  }
+}
+
+void Transform(const double m[16], const double p[4], double out[4])
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    out[i] = m[4 * i] * p[0] + m[4 * i + 1] * p[1] + m[4 * i + 2] * p[2] + m[4 * i + 3] * p[3];
+  }
+}
+}
+
+void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
+  std::vector<float>& rgba, int threads)
+{
+  const int W = view.Width, H = view.Height;
+  rgba.assign(static_cast<size_t>(W) * H * 4, 0.0f);
+  if (W <= 0 || H <= 0 || mesh.NumberOfTets <= 0)
+  {
+    return;
+  }
+  double clipToWorld[16];
+  Invert4(view.WorldToClip, clipToWorld);
+
+  // Per tetrahedron: barycentric half-spaces beta_k(x) = G_k . x + G_k[3],
+  // and its pixel bounding box.
+  const int64_t nt = mesh.NumberOfTets;
+  std::vector<std::array<double, 16>> planes(nt);
+  std::vector<std::array<int, 4>> boxes(nt); // i0, i1, j0, j1 (inclusive), empty if i0 > i1
+  for (int64_t t = 0; t < nt; ++t)
+  {
+    const int64_t* ids = mesh.Tets + 4 * t;
+    const double* p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = mesh.Points + 3 * ids[k];
+    }
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        e[k][c] = p[k + 1][c] - p[0][c];
+      }
+    }
+    // rows of inverse of [e1 e2 e3] (columns) = cross products / det
+    const double c0[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1], e[1][2] * e[2][0] - e[1][0] * e[2][2],
+      e[1][0] * e[2][1] - e[1][1] * e[2][0] };
+    const double c1[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1], e[2][2] * e[0][0] - e[2][0] * e[0][2],
+      e[2][0] * e[0][1] - e[2][1] * e[0][0] };
+    const double c2[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
+      e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+    const double det = e[0][0] * c0[0] + e[0][1] * c0[1] + e[0][2] * c0[2];
+    std::array<int, 4>& box = boxes[t];
+    box = { 1, 0, 1, 0 };
+    if (!(std::abs(det) > 0) || !std::isfinite(det))
+    {
+      continue; // zero volume: contributes nothing
+    }
+    std::array<double, 16>& g = planes[t];
+    const double* rows[3] = { c0, c1, c2 };
+    for (int k = 1; k < 4; ++k)
+    {
+      double off = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        g[4 * k + c] = rows[k - 1][c] / det;
+        off -= g[4 * k + c] * p[0][c];
+      }
+      g[4 * k + 3] = off;
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c] = (c == 3 ? 1.0 : 0.0) - g[4 + c] - g[8 + c] - g[12 + c];
+    }
+    double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+    bool behind = false;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double q[4] = { p[k][0], p[k][1], p[k][2], 1.0 };
+      double c[4];
+      Transform(view.WorldToClip, q, c);
+      if (!(c[3] > 0))
+      {
+        behind = true;
+        break;
+      }
+      for (int a = 0; a < 2; ++a)
+      {
+        lo[a] = std::min(lo[a], c[a] / c[3]);
+        hi[a] = std::max(hi[a], c[a] / c[3]);
+      }
+    }
+    if (behind)
+    {
+      box = { 0, W - 1, 0, H - 1 };
+    }
+    else
+    {
+      box[0] = std::max(0, static_cast<int>(std::ceil((lo[0] + 1) * 0.5 * W - 0.5 - 1e-9)));
+      box[1] = std::min(W - 1, static_cast<int>(std::floor((hi[0] + 1) * 0.5 * W - 0.5 + 1e-9)));
+      box[2] = std::max(0, static_cast<int>(std::ceil((lo[1] + 1) * 0.5 * H - 0.5 - 1e-9)));
+      box[3] = std::min(H - 1, static_cast<int>(std::floor((hi[1] + 1) * 0.5 * H - 0.5 + 1e-9)));
+    }
+  }
+
+  // Bin tetrahedra into bands of rows, then integrate bands in parallel.
+  const int band = 8;
+  const int nbands = (H + band - 1) / band;
+  std::vector<std::vector<int64_t>> bins(nbands);
+  for (int64_t t = 0; t < nt; ++t)
+  {
+    const std::array<int, 4>& b = boxes[t];
+    if (b[0] > b[1] || b[2] > b[3])
+    {
+      continue;
+    }
+    for (int k = b[2] / band; k <= b[3] / band; ++k)
+    {
+      bins[k].push_back(t);
+    }
+  }
+
+  std::atomic<int> next(0);
+  auto worker = [&]() {
+    std::vector<Hit> hits;
+    for (int k = next++; k < nbands; k = next++)
+    {
+      hits.clear();
+      const int j0 = k * band, j1 = std::min(H, j0 + band) - 1;
+      for (int64_t t : bins[k])
+      {
+        const std::array<int, 4>& b = boxes[t];
+        const std::array<double, 16>& g = planes[t];
+        const int64_t* ids = mesh.Tets + 4 * t;
+        for (int j = std::max(j0, b[2]); j <= std::min(j1, b[3]); ++j)
+        {
+          for (int i = b[0]; i <= b[1]; ++i)
+          {
+            const double x = 2.0 * (i + 0.5) / W - 1.0, y = 2.0 * (j + 0.5) / H - 1.0;
+            const double n4[4] = { x, y, -1.0, 1.0 }, f4[4] = { x, y, 1.0, 1.0 };
+            double nw[4], fw[4];
+            Transform(clipToWorld, n4, nw);
+            Transform(clipToWorld, f4, fw);
+            double o[3], d[3];
+            for (int c = 0; c < 3; ++c)
+            {
+              o[c] = nw[c] / nw[3];
+              d[c] = fw[c] / fw[3] - o[c];
+            }
+            double tin = 0.0, tout = 1.0;
+            double A[4] = { 0, 0, 0, 0 }, B[4] = { 0, 0, 0, 0 };
+            for (int q = 0; q < 4 && tin < tout; ++q)
+            {
+              A[q] = g[4 * q] * o[0] + g[4 * q + 1] * o[1] + g[4 * q + 2] * o[2] + g[4 * q + 3];
+              B[q] = g[4 * q] * d[0] + g[4 * q + 1] * d[1] + g[4 * q + 2] * d[2];
+              if (B[q] > 0)
+              {
+                tin = std::max(tin, -A[q] / B[q]);
+              }
+              else if (B[q] < 0)
+              {
+                tout = std::min(tout, -A[q] / B[q]);
+              }
+              else if (A[q] < 0)
+              {
+                tout = -1.0;
+              }
+            }
+            if (!(tout > tin))
+            {
+              continue;
+            }
+            double sIn, sOut;
+            if (mesh.CellScalars)
+            {
+              sIn = sOut = mesh.Scalars[t];
+            }
+            else
+            {
+              sIn = sOut = 0;
+              for (int q = 0; q < 4; ++q)
+              {
+                const double s = mesh.Scalars[ids[q]];
+                sIn += s * (A[q] + tin * B[q]);
+                sOut += s * (A[q] + tout * B[q]);
+              }
+            }
+            hits.push_back({ static_cast<int64_t>(j) * W + i, tin, tout, sIn, sOut });
+          }
+        }
+      }
+      std::sort(hits.begin(), hits.end());
+      for (size_t h = 0; h < hits.size();)
+      {
+        const int64_t pixel = hits[h].Pixel;
+        const int i = static_cast<int>(pixel % W), j = static_cast<int>(pixel / W);
+        const double x = 2.0 * (i + 0.5) / W - 1.0, y = 2.0 * (j + 0.5) / H - 1.0;
+        const double n4[4] = { x, y, -1.0, 1.0 }, f4[4] = { x, y, 1.0, 1.0 };
+        double nw[4], fw[4];
+        Transform(clipToWorld, n4, nw);
+        Transform(clipToWorld, f4, fw);
+        double len = 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double dc = fw[c] / fw[3] - nw[c] / nw[3];
+          len += dc * dc;
+        }
+        len = std::sqrt(len);
+        double acc[4] = { 0, 0, 0, 0 };
+        for (; h < hits.size() && hits[h].Pixel == pixel; ++h)
+        {
+          CompositeSegment(tf, hits[h].SIn, hits[h].SOut, (hits[h].TOut - hits[h].TIn) * len, acc);
+        }
+        for (int c = 0; c < 4; ++c)
+        {
+          rgba[4 * pixel + c] = static_cast<float>(acc[c]);
+        }
+      }
+    }
+  };
+  int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int w = 1; w < n; ++w)
+  {
+    pool.emplace_back(worker);
+  }
+  worker();
+  for (std::thread& th : pool)
+  {
+    th.join();
+  }
+}
+}

@@ -1,0 +1,59 @@
+/**
+ * @file ppiReference.h
+ * @brief Exact emission-absorption rendering of a tetrahedral mesh on the CPU,
+ * in double precision, VTK-free: the reference every GPU result is measured
+ * against.
+ *
+ * Per pixel-centre ray: exact ray-tetrahedron intersection (barycentric
+ * half-spaces), scalars at entry and exit, each segment split at every
+ * transfer-function node it crosses, each piece integrated in closed form
+ * (ppi::IntegrateSegment), pieces and cells composited front to back.
+ */
+#ifndef ppiReference_h
+#define ppiReference_h
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace ppi
+{
+/// Piecewise-linear transfer function: colour and attenuation (per world unit)
+/// at sorted nodes, linear in between, clamped outside.
+struct TransferFunction
+{
+  std::vector<double> Nodes;
+  std::vector<std::array<double, 4>> Values; // r, g, b, tau
+  std::array<double, 4> Evaluate(double s) const;
+};
+
+/// Composite the exact integral of one linear-scalar segment (scalar sF at the
+/// front, sB at the back, length D) behind what rgba already holds
+/// (premultiplied, front to back). Splits at every node of tf in (sF, sB).
+void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4]);
+
+struct Mesh
+{
+  const double* Points = nullptr; // xyz per point
+  const int64_t* Tets = nullptr;  // 4 point ids per tetrahedron
+  int64_t NumberOfTets = 0;
+  const double* Scalars = nullptr; // per point, or per tet if CellScalars
+  bool CellScalars = false;
+};
+
+/// The pixel grid and camera: rays through pixel centres from the near plane
+/// (NDC z = -1) to the far plane (z = +1); pixel (0,0) is the bottom left.
+struct View
+{
+  double WorldToClip[16]; // row-major, x_clip = M x_world
+  int Width = 0;
+  int Height = 0;
+};
+
+/// Renders premultiplied RGBA (Width*Height*4 floats, row 0 at the bottom) over
+/// a transparent black background. threads <= 0: all hardware threads.
+void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
+  std::vector<float>& rgba, int threads = 0);
+}
+
+#endif

@@ -1,0 +1,32 @@
+/**
+ * @file ppiSort.h
+ * @brief Back-to-front ordering of cells by centroid depth, VTK-free: an LSD
+ * radix sort on 32-bit keys (linear in the number of cells, no allocation
+ * once the buffers have grown).
+ */
+#ifndef ppiSort_h
+#define ppiSort_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace ppi
+{
+class DepthSorter
+{
+public:
+  /**
+   * Fills order with the cell indices 0..n-1, farthest first. centroids: xyz
+   * per cell. perspective: depth = squared distance to eye; otherwise depth =
+   * dot(centroid, direction) with direction pointing away from the viewer.
+   */
+  void Sort(const float* centroids, size_t n, const double eye[3], const double direction[3],
+    bool perspective, std::vector<uint32_t>& order);
+
+private:
+  std::vector<uint32_t> Keys, KeysTmp, OrderTmp;
+};
+}
+
+#endif

@@ -1,0 +1,692 @@
+#include "vtkPartialPreIntegrationMapper.h"
+
+#include "ppiPsi.h"
+#include "ppiSort.h"
+#include "ppiVTKTransferFunction.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPoints.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTextureUnitManager.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include "ppiCompositeFS.h"
+#include "ppiTetraFS.h"
+#include "ppiTetraGS.h"
+#include "ppiTetraVS.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+// A texture buffer over a buffer object (raw GL: integer formats are needed).
+struct TextureBuffer
+{
+  vtkNew<vtkOpenGLBufferObject> Buffer;
+  GLuint Texture = 0;
+  int Unit = -1;
+  size_t Bytes = 0;
+
+  template <typename T>
+  void Upload(const std::vector<T>& data, GLenum format)
+  {
+    const std::vector<T> one(4, T(0)); // GL wants a non-empty buffer
+    const std::vector<T>& src = data.empty() ? one : data;
+    this->Buffer->Upload(src, vtkOpenGLBufferObject::TextureBuffer);
+    this->Bytes = src.size() * sizeof(T);
+    if (!this->Texture)
+    {
+      glGenTextures(1, &this->Texture);
+    }
+    glBindTexture(GL_TEXTURE_BUFFER, this->Texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, this->Buffer->GetHandle());
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+  }
+  void Activate(vtkOpenGLRenderWindow* win)
+  {
+    this->Unit = win->GetTextureUnitManager()->Allocate();
+    win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->Unit);
+    glBindTexture(GL_TEXTURE_BUFFER, this->Texture);
+  }
+  void Deactivate(vtkOpenGLRenderWindow* win)
+  {
+    if (this->Unit >= 0)
+    {
+      win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->Unit);
+      glBindTexture(GL_TEXTURE_BUFFER, 0);
+      win->GetTextureUnitManager()->Free(this->Unit);
+      this->Unit = -1;
+    }
+  }
+  void Release()
+  {
+    if (this->Texture)
+    {
+      glDeleteTextures(1, &this->Texture);
+      this->Texture = 0;
+    }
+    this->Buffer->ReleaseGraphicsResources();
+    this->Bytes = 0;
+  }
+};
+
+// column-major float copy of a row-major VTK matrix, as glUniformMatrix4fv wants
+void ToGL(const vtkMatrix4x4* m, float out[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[4 * c + r] = static_cast<float>(m->GetElement(r, c));
+    }
+  }
+}
+}
+
+class vtkPartialPreIntegrationMapper::Internals
+{
+public:
+  // CPU copy of the mesh, re-centred on Center for float precision
+  double Center[3] = { 0, 0, 0 };
+  std::vector<float> Points;         // xyz + point scalar
+  std::vector<uint32_t> Tets;        // 4 point ids per drawn cell
+  std::vector<float> CellScalars;    // per drawn cell, when cell data
+  std::vector<float> Centroids;      // xyz per drawn cell
+  std::vector<vtkIdType> CellIds;    // input cell id per drawn cell
+  std::vector<uint32_t> Order;       // drawn cells, back to front
+  ppi::DepthSorter Sorter;
+  bool CellData = false;
+  double ScalarRange[2] = { 0, 1 };
+
+  // what the uploaded state was built from
+  vtkMTimeType GeometryTime = 0;
+  vtkMTimeType ScalarTime = 0;
+  vtkDataArray* ScalarArray = nullptr;
+  vtkMTimeType MapperTime = 0;
+  vtkMTimeType TransferFunctionTime = 0;
+  vtkVolumeProperty* Property = nullptr;
+  int TransferFunctionSamples = 0;
+  double TransferFunctionDomain[2] = { 0, 1 };
+  int PsiTextureSize = 0;
+  vtkOpenGLRenderWindow* Context = nullptr;
+  bool Valid = false;
+
+  TextureBuffer PointTB, TetTB, OrderTB, CellScalarTB;
+  vtkNew<vtkTextureObject> TransferFunctionTexture;
+  vtkNew<vtkTextureObject> PsiTexture;
+  vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
+  int FramebufferSize[2] = { 0, 0 };
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+  vtkShaderProgram* Program = nullptr;
+  std::string ProgramKey;
+  std::unique_ptr<vtkOpenGLQuadHelper> Composite;
+
+  void Release(vtkWindow* win)
+  {
+    if (this->Context)
+    {
+      this->PointTB.Release();
+      this->TetTB.Release();
+      this->OrderTB.Release();
+      this->CellScalarTB.Release();
+    }
+    this->TransferFunctionTexture->ReleaseGraphicsResources(win);
+    this->PsiTexture->ReleaseGraphicsResources(win);
+    this->Framebuffer->ReleaseGraphicsResources(win);
+    this->VAO->ReleaseGraphicsResources();
+    this->Composite.reset();
+    this->Program = nullptr;
+    this->ProgramKey.clear();
+    this->FramebufferSize[0] = this->FramebufferSize[1] = 0;
+    this->GeometryTime = this->ScalarTime = this->TransferFunctionTime = 0;
+    this->ScalarArray = nullptr;
+    this->Property = nullptr;
+    this->PsiTextureSize = 0;
+    this->Context = nullptr;
+  }
+};
+
+vtkStandardNewMacro(vtkPartialPreIntegrationMapper);
+
+vtkPartialPreIntegrationMapper::vtkPartialPreIntegrationMapper()
+  : Impl(new Internals)
+{
+}
+
+vtkPartialPreIntegrationMapper::~vtkPartialPreIntegrationMapper()
+{
+  delete this->Impl;
+}
+
+void vtkPartialPreIntegrationMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "IntegrationMode: "
+     << (this->IntegrationMode == AVERAGE ? "Average" : "PartialPreIntegration") << "\n";
+  os << indent << "PsiTableSize: " << this->PsiTableSize << "\n";
+  os << indent << "TransferFunctionSize: " << this->TransferFunctionSize << "\n";
+  os << indent << "GPUMemoryBytes: " << this->GPUMemoryBytes << "\n";
+  os << indent << "NumberOfCellsRendered: " << this->NumberOfCellsRendered << "\n";
+}
+
+void vtkPartialPreIntegrationMapper::SetPsiTableSize(int n)
+{
+  if (n < 2 || n > 4096)
+  {
+    vtkErrorMacro("PsiTableSize must be in [2, 4096], got " << n << "; keeping "
+                                                             << this->PsiTableSize);
+    return;
+  }
+  if (n != this->PsiTableSize)
+  {
+    this->PsiTableSize = n;
+    this->Modified();
+  }
+}
+
+bool vtkPartialPreIntegrationMapper::IsSupported(vtkRenderWindow* window)
+{
+  vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!win)
+  {
+    return false;
+  }
+  // GLSL 1.50 with geometry shaders, texture buffers and float render targets
+  // are all part of OpenGL 3.2 core, which VTK's OpenGL2 backend requires.
+  return true;
+}
+
+void vtkPartialPreIntegrationMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Impl->Release(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+bool vtkPartialPreIntegrationMapper::GetLastImage(vtkRenderWindow* window, vtkFloatArray* rgba)
+{
+  vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(window);
+  Internals& I = *this->Impl;
+  if (!win || !rgba || win != I.Context || this->LastImageSize[0] <= 0)
+  {
+    return false;
+  }
+  win->MakeCurrent();
+  const int w = this->LastImageSize[0], h = this->LastImageSize[1];
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->PushFramebufferBindings();
+  I.Framebuffer->Bind(GL_READ_FRAMEBUFFER);
+  I.Framebuffer->ActivateReadBuffer(0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
+  ostate->PopFramebufferBindings();
+  return true;
+}
+
+void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  Internals& I = *this->Impl;
+  this->NumberOfCellsRendered = 0;
+  vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!win)
+  {
+    vtkErrorMacro("vtkPartialPreIntegrationMapper needs an OpenGL render window");
+    return;
+  }
+  if (I.Context && I.Context != win)
+  {
+    // another window: its context does not share our objects
+    I.Release(I.Context);
+  }
+  vtkOpenGLClearErrorMacro();
+
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::SafeDownCast(this->GetInput());
+  vtkVolumeProperty* property = volume->GetProperty();
+  if (!input || input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
+  {
+    return; // nothing to draw
+  }
+
+  // 1. Mesh: geometry (points, cells) and scalars, rebuilt only when changed.
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars)
+  {
+    vtkErrorMacro("No scalars to render: the input has no active scalars or no array "
+      << (this->ArrayName ? this->ArrayName : "") << " selected by the mapper");
+    return;
+  }
+  const vtkMTimeType geometryTime = std::max(input->GetPoints()->GetMTime(),
+    input->GetCells() ? input->GetCells()->GetMTime() : 0);
+  const bool geometryChanged = I.GeometryTime != geometryTime || I.Context != win;
+  const bool scalarsChanged = geometryChanged || I.ScalarArray != scalars ||
+    I.ScalarTime != scalars->GetMTime() || I.CellData != (cellFlag == 1);
+  if (geometryChanged)
+  {
+    vtkPoints* pts = input->GetPoints();
+    double bounds[6];
+    pts->GetBounds(bounds);
+    for (int c = 0; c < 3; ++c)
+    {
+      I.Center[c] = std::isfinite(bounds[2 * c]) ? 0.5 * (bounds[2 * c] + bounds[2 * c + 1]) : 0.0;
+    }
+    const vtkIdType np = pts->GetNumberOfPoints();
+    I.Points.resize(4 * static_cast<size_t>(np));
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      double p[3];
+      pts->GetPoint(i, p);
+      for (int c = 0; c < 3; ++c)
+      {
+        I.Points[4 * i + c] = static_cast<float>(p[c] - I.Center[c]);
+      }
+    }
+    I.Tets.clear();
+    I.Centroids.clear();
+    I.CellIds.clear();
+    vtkIdType skipped = 0;
+    const vtkIdType nc = input->GetNumberOfCells();
+    vtkIdType npts;
+    const vtkIdType* ids;
+    for (vtkIdType c = 0; c < nc; ++c)
+    {
+      input->GetCellPoints(c, npts, ids);
+      if (input->GetCellType(c) != VTK_TETRA || npts != 4)
+      {
+        ++skipped;
+        continue;
+      }
+      // skip zero-volume cells: their integral is zero
+      double q[4][3];
+      for (int k = 0; k < 4; ++k)
+      {
+        pts->GetPoint(ids[k], q[k]);
+      }
+      double e[3][3];
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          e[k][j] = q[k + 1][j] - q[0][j];
+        }
+      }
+      const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+        e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+        e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+      if (!(std::abs(det) > 0) || !std::isfinite(det))
+      {
+        continue;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        I.Tets.push_back(static_cast<uint32_t>(ids[k]));
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        I.Centroids.push_back(static_cast<float>(
+          0.25 * (q[0][j] + q[1][j] + q[2][j] + q[3][j]) - I.Center[j]));
+      }
+      I.CellIds.push_back(c);
+    }
+    if (skipped)
+    {
+      vtkErrorMacro(<< skipped << " of " << nc
+                    << " cells are not tetrahedra and are not rendered; tetrahedralize the "
+                       "input first (vtkDataSetTriangleFilter)");
+    }
+    I.GeometryTime = geometryTime;
+  }
+  if (scalarsChanged)
+  {
+    I.CellData = cellFlag == 1;
+    const int comp = 0;
+    double lo = VTK_DOUBLE_MAX, hi = VTK_DOUBLE_MIN;
+    if (I.CellData)
+    {
+      I.CellScalars.resize(I.CellIds.size());
+      for (size_t k = 0; k < I.CellIds.size(); ++k)
+      {
+        const double s = scalars->GetComponent(I.CellIds[k], comp);
+        I.CellScalars[k] = static_cast<float>(s);
+        if (std::isfinite(s))
+        {
+          lo = std::min(lo, s);
+          hi = std::max(hi, s);
+        }
+      }
+
+    }
+    else
+    {
+      const vtkIdType np = input->GetNumberOfPoints();
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        const double s = scalars->GetComponent(i, comp);
+        I.Points[4 * i + 3] = static_cast<float>(s);
+        if (std::isfinite(s))
+        {
+          lo = std::min(lo, s);
+          hi = std::max(hi, s);
+        }
+      }
+    }
+    I.ScalarRange[0] = lo;
+    I.ScalarRange[1] = hi;
+  }
+  if (I.Tets.empty())
+  {
+    return;
+  }
+
+  // 2. Transfer function as a float texture, rebuilt when the property changed.
+  ppi::TransferFunction tf;
+  std::string error;
+  if (!ppi::TransferFunctionFromProperty(property, I.ScalarRange, tf, error))
+  {
+    vtkErrorMacro("Invalid volume property: " << error);
+    return;
+  }
+  if (tf.Nodes.empty())
+  {
+    return; // no opacity anywhere
+  }
+
+  I.Context = win;
+  // GL work from here on
+  if (geometryChanged)
+  {
+    I.TetTB.Upload(I.Tets, GL_RGBA32UI);
+  }
+  if (scalarsChanged)
+  {
+    I.PointTB.Upload(I.Points, GL_RGBA32F);
+    if (I.CellData)
+    {
+      I.CellScalarTB.Upload(I.CellScalars, GL_R32F);
+    }
+    I.ScalarArray = scalars;
+    I.ScalarTime = scalars->GetMTime();
+  }
+  const vtkMTimeType tfTime = property->GetMTime();
+  if (I.Property != property || I.TransferFunctionTime != tfTime ||
+    I.TransferFunctionSamples != this->TransferFunctionSize || scalarsChanged)
+  {
+    const int n = this->TransferFunctionSize;
+    double lo = tf.Nodes.front(), hi = tf.Nodes.back();
+    if (!(hi > lo))
+    {
+      hi = lo + 1.0;
+    }
+    std::vector<float> texels(4 * static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+    {
+      const std::array<double, 4> v = tf.Evaluate(lo + (hi - lo) * i / (n - 1.0));
+      for (int c = 0; c < 4; ++c)
+      {
+        texels[4 * i + c] = static_cast<float>(std::min(v[c], 1e30));
+      }
+    }
+    vtkTextureObject* tex = I.TransferFunctionTexture;
+    tex->SetContext(win);
+    tex->SetInternalFormat(GL_RGBA32F);
+    tex->SetFormat(GL_RGBA);
+    tex->SetDataType(GL_FLOAT);
+    tex->SetWrapS(vtkTextureObject::ClampToEdge);
+    tex->SetWrapT(vtkTextureObject::ClampToEdge);
+    tex->SetMinificationFilter(vtkTextureObject::Linear);
+    tex->SetMagnificationFilter(vtkTextureObject::Linear);
+    tex->Create2DFromRaw(n, 1, 4, VTK_FLOAT, texels.data());
+    I.TransferFunctionDomain[0] = lo;
+    I.TransferFunctionDomain[1] = hi;
+    I.TransferFunctionSamples = n;
+    I.TransferFunctionTime = tfTime;
+    I.Property = property;
+  }
+
+  // 3. Psi table: built once per size in the process, uploaded once per size.
+  const bool needPsi = this->IntegrationMode == PARTIAL_PRE_INTEGRATION;
+  if (needPsi && I.PsiTextureSize != this->PsiTableSize)
+  {
+    const int n = this->PsiTableSize;
+    const std::vector<float>& table = ppi::PsiTable(n, ppi::PsiIndex::Sqrt);
+    vtkTextureObject* tex = I.PsiTexture;
+    tex->SetContext(win);
+    tex->SetInternalFormat(GL_R32F);
+    tex->SetFormat(GL_RED);
+    tex->SetDataType(GL_FLOAT);
+    tex->SetWrapS(vtkTextureObject::ClampToEdge);
+    tex->SetWrapT(vtkTextureObject::ClampToEdge);
+    tex->SetMinificationFilter(vtkTextureObject::Linear);
+    tex->SetMagnificationFilter(vtkTextureObject::Linear);
+    tex->Create2DFromRaw(n, n, 1, VTK_FLOAT, const_cast<float*>(table.data()));
+    I.PsiTextureSize = n;
+  }
+
+  // 4. Matrices: model (re-centred) to view, view to clip, in double.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const bool perspective = !camera->GetParallelProjection();
+  int width, height, originX, originY;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
+  if (width <= 0 || height <= 0)
+  {
+    return;
+  }
+  vtkNew<vtkMatrix4x4> recentre;
+  for (int c = 0; c < 3; ++c)
+  {
+    recentre->SetElement(c, 3, I.Center[c]);
+  }
+  vtkNew<vtkMatrix4x4> mcvc;
+  vtkMatrix4x4::Multiply4x4(volume->GetMatrix(), recentre, mcvc);
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), mcvc, mcvc);
+  vtkMatrix4x4* vcdc =
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+  double nearPlane[4];
+  for (int c = 0; c < 4; ++c)
+  {
+    nearPlane[c] = vcdc->GetElement(2, c) + vcdc->GetElement(3, c);
+  }
+  const double eyeVC[3] = { 0.0, 0.0, perspective ? 0.0 : -1.0 };
+
+  // 5. Order the cells back to front (in re-centred model coordinates).
+  vtkNew<vtkMatrix4x4> vcmc;
+  vtkMatrix4x4::Invert(mcvc, vcmc);
+  double eyeMC[4] = { 0, 0, 0, 1 }, dirMC[4] = { 0, 0, -1, 0 };
+  vcmc->MultiplyPoint(eyeMC, eyeMC);
+  vcmc->MultiplyPoint(dirMC, dirMC);
+  for (int c = 0; c < 3; ++c)
+  {
+    eyeMC[c] /= eyeMC[3];
+  }
+  const size_t ncells = I.Tets.size() / 4;
+  I.Sorter.Sort(I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
+  I.OrderTB.Upload(I.Order, GL_R32UI);
+
+  // 6. Shader program for this set of features.
+  std::ostringstream defines;
+  defines << "#define PPI_MODE " << this->IntegrationMode << "\n";
+  if (perspective)
+  {
+    defines << "#define PPI_PERSPECTIVE\n";
+  }
+  if (I.CellData)
+  {
+    defines << "#define PPI_CELL_SCALARS\n";
+  }
+  if (!I.Program || I.ProgramKey != defines.str())
+  {
+    std::string vs = ppiTetraVS, gs = ppiTetraGS, fs = ppiTetraFS;
+    vtkShaderProgram::Substitute(gs, "//PPI::Defines", defines.str());
+    vtkShaderProgram::Substitute(fs, "//PPI::Defines", defines.str());
+    I.Program = win->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), gs.c_str());
+    I.ProgramKey = defines.str();
+    I.VAO->ShaderProgramChanged();
+    if (!I.Program)
+    {
+      vtkErrorMacro("Could not build the partial pre-integration shaders");
+      I.ProgramKey.clear();
+      return;
+    }
+  }
+  else
+  {
+    win->GetShaderCache()->ReadyShaderProgram(I.Program);
+  }
+
+  // 7. Float framebuffer of the renderer's size.
+  vtkOpenGLState* ostate = win->GetState();
+  I.Framebuffer->SetContext(win);
+  ostate->PushFramebufferBindings();
+  if (I.FramebufferSize[0] != width || I.FramebufferSize[1] != height)
+  {
+    if (I.FramebufferSize[0] == 0)
+    {
+      I.Framebuffer->PopulateFramebuffer(width, height, true, 1, VTK_FLOAT, false, 0, 0);
+    }
+    else
+    {
+      I.Framebuffer->Bind();
+      I.Framebuffer->Resize(width, height);
+    }
+    I.FramebufferSize[0] = width;
+    I.FramebufferSize[1] = height;
+  }
+  I.Framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  I.Framebuffer->ActivateDrawBuffer(0);
+  {
+    vtkOpenGLState::ScopedglViewport sViewport(ostate);
+    vtkOpenGLState::ScopedglScissor sScissor(ostate);
+    vtkOpenGLState::ScopedglClearColor sClear(ostate);
+    vtkOpenGLState::ScopedglDepthMask sDepthMask(ostate);
+    vtkOpenGLState::ScopedglBlendFuncSeparate sBlend(ostate);
+    vtkOpenGLState::ScopedglEnableDisable sDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable sCull(ostate, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglEnableDisable sBlendOn(ostate, GL_BLEND);
+    ostate->vtkglViewport(0, 0, width, height);
+    ostate->vtkglScissor(0, 0, width, height);
+    ostate->vtkglClearColor(0, 0, 0, 0);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDisable(GL_CULL_FACE);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+    vtkShaderProgram* prog = I.Program;
+    float m[16];
+    ToGL(mcvc, m);
+    prog->SetUniformMatrix4x4("MCVCMatrix", m);
+    ToGL(vcdc, m);
+    prog->SetUniformMatrix4x4("VCDCMatrix", m);
+    prog->SetUniform3f("eyeVC", eyeVC);
+    const float nearf[4] = { static_cast<float>(nearPlane[0]), static_cast<float>(nearPlane[1]),
+      static_cast<float>(nearPlane[2]), static_cast<float>(nearPlane[3]) };
+    prog->SetUniform4f("nearPlaneVC", nearf);
+    const double lo = I.TransferFunctionDomain[0], hi = I.TransferFunctionDomain[1];
+    const int n = I.TransferFunctionSamples;
+    const float tfScale = static_cast<float>((n - 1.0) / (n * (hi - lo)));
+    const float tfMap[2] = { tfScale, static_cast<float>(0.5 / n - lo * (n - 1.0) / (n * (hi - lo))) };
+    prog->SetUniform2f("transferFunctionMap", tfMap);
+    I.TransferFunctionTexture->Activate();
+    prog->SetUniformi("transferFunctionTexture", I.TransferFunctionTexture->GetTextureUnit());
+    if (needPsi)
+    {
+      const int pn = I.PsiTextureSize;
+      const float psiMap[2] = { static_cast<float>((pn - 1.0) / pn), static_cast<float>(0.5 / pn) };
+      prog->SetUniform2f("psiMap", psiMap);
+      I.PsiTexture->Activate();
+      prog->SetUniformi("psiTexture", I.PsiTexture->GetTextureUnit());
+    }
+    I.PointTB.Activate(win);
+    prog->SetUniformi("pointTexture", I.PointTB.Unit);
+    I.TetTB.Activate(win);
+    prog->SetUniformi("tetTexture", I.TetTB.Unit);
+    I.OrderTB.Activate(win);
+    prog->SetUniformi("orderTexture", I.OrderTB.Unit);
+    if (I.CellData)
+    {
+      I.CellScalarTB.Activate(win);
+      prog->SetUniformi("cellScalarTexture", I.CellScalarTB.Unit);
+    }
+
+    I.VAO->Bind();
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(ncells));
+    I.VAO->Release();
+
+    I.CellScalarTB.Deactivate(win);
+    I.OrderTB.Deactivate(win);
+    I.TetTB.Deactivate(win);
+    I.PointTB.Deactivate(win);
+    if (needPsi)
+    {
+      I.PsiTexture->Deactivate();
+    }
+    I.TransferFunctionTexture->Deactivate();
+  }
+  ostate->PopFramebufferBindings();
+
+  // 8. Composite the volume over the renderer's image.
+  if (!I.Composite)
+  {
+    I.Composite.reset(new vtkOpenGLQuadHelper(win, nullptr, ppiCompositeFS, ""));
+  }
+  else
+  {
+    win->GetShaderCache()->ReadyShaderProgram(I.Composite->Program);
+  }
+  if (I.Composite->Program)
+  {
+    vtkOpenGLState::ScopedglBlendFuncSeparate sBlend(ostate);
+    vtkOpenGLState::ScopedglEnableDisable sDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable sBlendOn(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglDepthMask sDepthMask(ostate);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    vtkTextureObject* color = I.Framebuffer->GetColorAttachmentAsTextureObject(0);
+    color->Activate();
+    I.Composite->Program->SetUniformi("volumeTexture", color->GetTextureUnit());
+    I.Composite->Render();
+    color->Deactivate();
+  }
+
+  this->LastImageSize[0] = width;
+  this->LastImageSize[1] = height;
+  this->NumberOfCellsRendered = static_cast<vtkIdType>(ncells);
+  this->GPUMemoryBytes = static_cast<vtkIdType>(I.PointTB.Bytes + I.TetTB.Bytes +
+    I.OrderTB.Bytes + (I.CellData ? I.CellScalarTB.Bytes : 0) +
+    16 * static_cast<size_t>(I.TransferFunctionSamples) +
+    4 * static_cast<size_t>(I.PsiTextureSize) * I.PsiTextureSize +
+    16 * static_cast<size_t>(width) * height);
+  vtkOpenGLCheckErrorMacro("failed after Render");
+}

@@ -1,0 +1,115 @@
+/**
+ * @class   vtkPartialPreIntegrationMapper
+ * @brief   Projected-tetrahedra volume mapper with partial pre-integration.
+ *
+ * Renders the tetrahedra of a vtkUnstructuredGrid by cell projection. The mesh
+ * is uploaded once; per frame the CPU only orders the cells back to front and
+ * uploads that order (4 bytes per cell). A geometry shader projects each cell
+ * (emitting its exit faces) and the fragment shader computes the exact,
+ * perspective-correct ray segment through it (front scalar, back scalar,
+ * length), looks up colour and attenuation in a float transfer-function
+ * texture and evaluates the volume rendering integral for linearly varying
+ * colour and attenuation with the Psi table of Moreland & Angel (2004),
+ * indexed by u = 1 - 1/sqrt(1 + tau D) so the whole domain [0, inf) fits.
+ * Fragments are blended (premultiplied, back to front) into a float buffer
+ * that is then composited over the renderer's image.
+ *
+ * Attenuation is tau = opacity / ScalarOpacityUnitDistance, as in VTK's
+ * unstructured-grid mappers. The first component of the selected scalars is
+ * used, with point or cell data.
+ *
+ * @sa vtkOpenGLProjectedTetrahedraMapper vtkUnstructuredGridPartialPreIntegration
+ */
+#ifndef vtkPartialPreIntegrationMapper_h
+#define vtkPartialPreIntegrationMapper_h
+
+#include "vtkOpenGLProjectedTetrahedraMapper.h"
+#include "vtkPartialPreIntegrationModule.h" // for export macro
+
+class vtkFloatArray;
+
+class VTKPARTIALPREINTEGRATION_EXPORT vtkPartialPreIntegrationMapper
+  : public vtkOpenGLProjectedTetrahedraMapper
+{
+public:
+  static vtkPartialPreIntegrationMapper* New();
+  vtkTypeMacro(vtkPartialPreIntegrationMapper, vtkOpenGLProjectedTetrahedraMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum IntegrationModes
+  {
+    AVERAGE = 0,                 ///< Shirley-Tuchman average colour and attenuation
+    PARTIAL_PRE_INTEGRATION = 1, ///< linear colour and attenuation, Psi from the table
+  };
+
+  ///@{
+  /**
+   * How each ray segment is integrated. Default: PARTIAL_PRE_INTEGRATION.
+   */
+  vtkSetClampMacro(IntegrationMode, int, AVERAGE, PARTIAL_PRE_INTEGRATION);
+  vtkGetMacro(IntegrationMode, int);
+  void SetIntegrationModeToAverage() { this->SetIntegrationMode(AVERAGE); }
+  void SetIntegrationModeToPartialPreIntegration()
+  {
+    this->SetIntegrationMode(PARTIAL_PRE_INTEGRATION);
+  }
+  ///@}
+
+  ///@{
+  /**
+   * Size N of the N x N Psi table (float texture, N^2 * 4 bytes). Between 2
+   * and 4096; default 512 (largest interpolation error 6.4e-5 in Psi).
+   */
+  void SetPsiTableSize(int n);
+  vtkGetMacro(PsiTableSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Number of samples of the transfer-function texture (float RGBA). Between
+   * 1024 and 65536; default 4096.
+   */
+  vtkSetClampMacro(TransferFunctionSize, int, 1024, 65536);
+  vtkGetMacro(TransferFunctionSize, int);
+  ///@}
+
+  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  bool IsSupported(vtkRenderWindow* window) override;
+
+  /**
+   * Copies the volume-only image of the last render (premultiplied float
+   * RGBA, width*height tuples, row 0 at the bottom) into rgba. Makes the
+   * window's context current. Returns false if there is no such image.
+   */
+  bool GetLastImage(vtkRenderWindow* window, vtkFloatArray* rgba);
+  ///@{
+  /// Size of the image GetLastImage returns.
+  vtkGetVector2Macro(LastImageSize, int);
+  ///@}
+
+  /// Bytes of GPU memory held by this mapper's buffers and textures.
+  vtkGetMacro(GPUMemoryBytes, vtkIdType);
+  /// Number of cells drawn in the last render (non-degenerate tetrahedra).
+  vtkGetMacro(NumberOfCellsRendered, vtkIdType);
+
+protected:
+  vtkPartialPreIntegrationMapper();
+  ~vtkPartialPreIntegrationMapper() override;
+
+  int IntegrationMode = PARTIAL_PRE_INTEGRATION;
+  int PsiTableSize = 512;
+  int TransferFunctionSize = 4096;
+  int LastImageSize[2] = { 0, 0 };
+  vtkIdType GPUMemoryBytes = 0;
+  vtkIdType NumberOfCellsRendered = 0;
+
+private:
+  vtkPartialPreIntegrationMapper(const vtkPartialPreIntegrationMapper&) = delete;
+  void operator=(const vtkPartialPreIntegrationMapper&) = delete;
+
+  class Internals;
+  Internals* Impl;
+};
+
+#endif

@@ -1,0 +1,153 @@
+#include "vtkPartialPreIntegrationReference.h"
+
+#include "ppiReference.h"
+#include "ppiVTKTransferFunction.h"
+
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkPartialPreIntegrationReference);
+
+vtkPartialPreIntegrationReference::~vtkPartialPreIntegrationReference()
+{
+  this->SetArrayName(nullptr);
+}
+
+void vtkPartialPreIntegrationReference::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(active scalars)") << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}
+
+bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
+  vtkVolumeProperty* property, vtkCamera* camera, int width, int height, vtkFloatArray* rgba)
+{
+  if (!input || !property || !camera || !rgba || width <= 0 || height <= 0)
+  {
+    vtkErrorMacro("Render needs a grid, a volume property, a camera, an output array and a "
+                  "positive size");
+    return false;
+  }
+  vtkDataArray* scalars = nullptr;
+  bool cellData = false;
+  if (this->ArrayName && *this->ArrayName)
+  {
+    scalars = input->GetPointData()->GetArray(this->ArrayName);
+    if (!scalars)
+    {
+      scalars = input->GetCellData()->GetArray(this->ArrayName);
+      cellData = scalars != nullptr;
+    }
+  }
+  else
+  {
+    scalars = input->GetPointData()->GetScalars();
+    if (!scalars)
+    {
+      scalars = input->GetCellData()->GetScalars();
+      cellData = scalars != nullptr;
+    }
+  }
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  rgba->FillValue(0.0f);
+  if (input->GetNumberOfCells() == 0)
+  {
+    return true;
+  }
+  if (!scalars)
+  {
+    vtkErrorMacro("No scalars to integrate");
+    return false;
+  }
+
+  std::vector<double> points(3 * static_cast<size_t>(input->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    input->GetPoint(i, &points[3 * i]);
+  }
+  std::vector<int64_t> tets;
+  std::vector<double> values;
+  double range[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkIdType skipped = 0;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    input->GetCellPoints(c, npts, ids);
+    if (input->GetCellType(c) != VTK_TETRA || npts != 4)
+    {
+      ++skipped;
+      continue;
+    }
+    tets.insert(tets.end(), ids, ids + 4);
+    if (cellData)
+    {
+      values.push_back(scalars->GetComponent(c, 0));
+    }
+  }
+  if (skipped)
+  {
+    vtkErrorMacro(<< skipped << " cells are not tetrahedra and are ignored");
+  }
+  if (!cellData)
+  {
+    values.resize(input->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      values[i] = scalars->GetComponent(i, 0);
+    }
+  }
+  for (double v : values)
+  {
+    if (std::isfinite(v))
+    {
+      range[0] = std::min(range[0], v);
+      range[1] = std::max(range[1], v);
+    }
+  }
+  ppi::TransferFunction tf;
+  std::string error;
+  if (!ppi::TransferFunctionFromProperty(property, range, tf, error))
+  {
+    vtkErrorMacro("Invalid volume property: " << error);
+    return false;
+  }
+  ppi::Mesh mesh;
+  mesh.Points = points.data();
+  mesh.Tets = tets.data();
+  mesh.NumberOfTets = static_cast<int64_t>(tets.size() / 4);
+  mesh.Scalars = values.data();
+  mesh.CellScalars = cellData;
+  ppi::View view;
+  vtkMatrix4x4* m =
+    camera->GetCompositeProjectionTransformMatrix(static_cast<double>(width) / height, -1, 1);
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      view.WorldToClip[4 * r + c] = m->GetElement(r, c);
+    }
+  }
+  view.Width = width;
+  view.Height = height;
+  std::vector<float> image;
+  ppi::RenderExact(mesh, tf, view, image, this->NumberOfThreads);
+  std::copy(image.begin(), image.end(), rgba->GetPointer(0));
+  rgba->Modified();
+  return true;
+}

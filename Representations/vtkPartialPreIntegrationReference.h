@@ -1,0 +1,65 @@
+/**
+ * @class   vtkPartialPreIntegrationReference
+ * @brief   Exact CPU reference image of a tetrahedral grid (double precision).
+ *
+ * For the pixel-centre ray of a vtkCamera through a width x height image,
+ * computes the emission-absorption integral exactly: ray-tetrahedron
+ * intersection, scalars at entry and exit, every segment split at each colour
+ * and opacity node, Psi in closed form, front-to-back compositing. Rays start
+ * at the near clipping plane, as the GPU mapper's do. It uses the same maths
+ * core and the same transfer-function conversion as
+ * vtkPartialPreIntegrationMapper, so the two differ only by the GPU's
+ * approximations (table, float, rasterisation).
+ */
+#ifndef vtkPartialPreIntegrationReference_h
+#define vtkPartialPreIntegrationReference_h
+
+#include "vtkObject.h"
+#include "vtkPartialPreIntegrationModule.h" // for export macro
+
+class vtkCamera;
+class vtkFloatArray;
+class vtkUnstructuredGrid;
+class vtkVolumeProperty;
+
+class VTKPARTIALPREINTEGRATION_EXPORT vtkPartialPreIntegrationReference : public vtkObject
+{
+public:
+  static vtkPartialPreIntegrationReference* New();
+  vtkTypeMacro(vtkPartialPreIntegrationReference, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Scalars to integrate: the named array (point data first, then cell data),
+  /// or the active point scalars, else the active cell scalars, when empty.
+  vtkSetStringMacro(ArrayName);
+  vtkGetStringMacro(ArrayName);
+  ///@}
+
+  ///@{
+  /// Worker threads; 0 (default) uses every hardware thread.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  /**
+   * Renders premultiplied RGBA (width*height tuples, row 0 at the bottom,
+   * transparent black background) into rgba. Returns false with an error for
+   * bad input.
+   */
+  bool Render(vtkUnstructuredGrid* input, vtkVolumeProperty* property, vtkCamera* camera,
+    int width, int height, vtkFloatArray* rgba);
+
+protected:
+  vtkPartialPreIntegrationReference() = default;
+  ~vtkPartialPreIntegrationReference() override;
+
+  char* ArrayName = nullptr;
+  int NumberOfThreads = 0;
+
+private:
+  vtkPartialPreIntegrationReference(const vtkPartialPreIntegrationReference&) = delete;
+  void operator=(const vtkPartialPreIntegrationReference&) = delete;
+};
+
+#endif
