@@ -71,15 +71,20 @@ const SeriesCoefficients& Coefficients()
 double Series(double a, double b, int lo, double psiWeight, double zetaWeight)
 {
   const SeriesCoefficients& c = Coefficients();
+  double pa[kOrder + 1], pb[kOrder + 1];
+  pa[0] = pb[0] = 1.0;
+  for (int n = 1; n <= kOrder; ++n)
+  {
+    pa[n] = pa[n - 1] * a;
+    pb[n] = pb[n - 1] * b;
+  }
   double sum = 0;
   for (int n = kOrder; n >= lo; --n)
   {
     double term = 0;
-    double bk = 1;
     for (int k = 0; k <= n; ++k)
     {
-      term += (psiWeight * c.Psi[n][k] + zetaWeight * c.Zeta[n][k]) * std::pow(a, n - k) * bk;
-      bk *= b;
+      term += (psiWeight * c.Psi[n][k] + zetaWeight * c.Zeta[n][k]) * pa[n - k] * pb[k];
     }
     sum += term;
   }
@@ -139,17 +144,30 @@ double Dawson(double x)
     return 0.5 / x * sum;
   }
   // Rybicki: F(x) = lim_{h->0} 1/sqrt(pi) sum_{n odd} exp(-(x - n h)^2) / n,
-  // error ~ exp(-(pi / 2h)^2) = 2e-27 at h = 0.2.
-  const double h = 0.2;
+  // error ~ exp(-(pi / 2h)^2) = 2e-27 at h = 0.2. With n = n0 + i:
+  // exp(-(xp - i h)^2) = exp(-xp^2) exp(2 xp h)^i exp(-(i h)^2).
+  constexpr double h = 0.2;
+  constexpr int m = 33;
+  static const std::array<double, m + 1> gauss = [] {
+    std::array<double, m + 1> g{};
+    for (int i = 0; i <= m; ++i)
+    {
+      g[i] = std::exp(-(i * h) * (i * h));
+    }
+    return g;
+  }();
   const int n0 = 2 * static_cast<int>(std::lround(0.5 * x / h));
   const double xp = x - n0 * h;
+  const double e1 = std::exp(2.0 * xp * h), e2 = e1 * e1;
+  double up = e1, down = 1.0 / e1; // exp(2 xp h)^(+-i), i odd
   double sum = 0;
-  for (int i = -33; i <= 33; i += 2)
+  for (int i = 1; i <= m; i += 2)
   {
-    const double e = xp - i * h;
-    sum += std::exp(-e * e) / (i + n0);
+    sum += gauss[i] * (up / (n0 + i) + down / (n0 - i));
+    up *= e2;
+    down /= e2;
   }
-  return kInvSqrtPi * sum;
+  return kInvSqrtPi * std::exp(-xp * xp) * sum;
 }
 
 double Zeta(double a, double b)

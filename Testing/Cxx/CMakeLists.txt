@@ -1,5 +1,34 @@
+# VTK-free core test
 add_executable(TestPsiCore TestPsiCore.cxx)
 target_link_libraries(TestPsiCore PRIVATE PPICore)
 target_compile_options(TestPsiCore PRIVATE ${ppi_warnings})
 add_test(NAME TestPsiCore
   COMMAND TestPsiCore "${PPI_PSI_DIR}/psi_vectors.csv" "${PPI_PSI_DIR}/segment_vectors.csv")
+
+add_executable(TestReferenceQuadrature TestReferenceQuadrature.cxx)
+target_link_libraries(TestReferenceQuadrature PRIVATE PPICore)
+target_compile_options(TestReferenceQuadrature PRIVATE ${ppi_warnings})
+add_test(NAME TestReferenceQuadrature COMMAND TestReferenceQuadrature)
+
+# Rendering tests: one driver, one ctest each (need an OpenGL context: xvfb-run).
+set(ppi_render_tests
+  TestSingleTetrahedron.cxx
+  TestPartialPreIntegrationImage.cxx
+  TestBaselineRejectsWrongImages.cxx)
+create_test_sourcelist(ppi_render_sources PPIRenderTests.cxx ${ppi_render_tests})
+add_executable(PPIRenderTests ${ppi_render_sources})
+target_link_libraries(PPIRenderTests PRIVATE
+  PartialPreIntegration::vtkPartialPreIntegration
+  VTK::FiltersGeneral VTK::ImagingCore VTK::ImagingSources VTK::IOImage VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::RenderingUI)
+target_compile_options(PPIRenderTests PRIVATE ${ppi_warnings})
+vtk_module_autoinit(TARGETS PPIRenderTests MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingUI)
+set(ppi_baseline_dir "${CMAKE_SOURCE_DIR}/Data/Baseline")
+foreach (test IN LISTS ppi_render_tests)
+  get_filename_component(name "${test}" NAME_WE)
+  add_test(NAME ${name}
+    COMMAND PPIRenderTests ${name} -B "${ppi_baseline_dir}" -V "${ppi_baseline_dir}/${name}.png"
+      -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  set_tests_properties(${name} PROPERTIES LABELS "render")
+endforeach ()

@@ -1,0 +1,49 @@
+# Partial pre-integration volume rendering for VTK/ParaView.
+#   make demo   install what is missing, build, render the default scene, print figures
+#   make test   install what is missing, build, run every test
+#   make bench  the full benchmark (build/bench/results.json, results.md, plots)
+BUILD      ?= build
+PYTHON     := /usr/bin/python3
+CMAKE_ARGS ?=
+XVFB       := xvfb-run -a -s "-screen 0 1280x1024x24"
+APT_PACKAGES := paraview paraview-dev python3-paraview mpi-default-dev libutfcpp-dev \
+  libglew-dev liblz4-dev libdouble-conversion-dev libtiff-dev libglm-dev libosmesa6-dev \
+  libegl-dev libgl1-mesa-dri xvfb xauth cmake ninja-build g++ python3-numpy
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: all deps build test demo bench bench-quick clean
+
+all: build
+
+deps:
+	@missing=$$(for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null \
+	  | grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing: $$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+$(BUILD)/build.ninja:
+	cmake -S . -B $(BUILD) -G Ninja -DPython3_EXECUTABLE=$(PYTHON) $(CMAKE_ARGS)
+
+build: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD)
+
+test: build
+	cd $(BUILD) && $(XVFB) ctest --output-on-failure
+
+demo: build
+	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \
+	  $(XVFB) $(PYTHON) Testing/Python/demo.py $(BUILD)/demo
+
+bench: build
+	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \
+	  $(XVFB) $(PYTHON) Testing/Python/bench.py --out $(BUILD)/bench
+
+bench-quick: build
+	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \
+	  $(XVFB) $(PYTHON) Testing/Python/bench.py --quick --out $(BUILD)/bench-quick
+
+clean:
+	rm -rf $(BUILD)

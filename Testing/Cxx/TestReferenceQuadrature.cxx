@@ -1,0 +1,153 @@
+// Validates the exact reference against brute-force quadrature: for a few
+// rays through a small mesh, the emission-absorption integral evaluated by
+// composite Simpson quadrature on a fine grid (scalar from barycentric
+// interpolation at each sample, transfer function evaluated at the sample)
+// must match ppi::RenderExact's pixel.
+#include "ppiReference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace
+{
+// the tetrahedron containing x (barycentric), or -1
+int Locate(const std::vector<double>& pts, const std::vector<int64_t>& tets, const double x[3],
+  double bary[4])
+{
+  for (size_t t = 0; t < tets.size() / 4; ++t)
+  {
+    const double* p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = &pts[3 * tets[4 * t + k]];
+    }
+    double m[3][3], r[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        m[i][k] = p[k + 1][i] - p[0][i];
+      }
+      r[i] = x[i] - p[0][i];
+    }
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    double l[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double mk[3][3];
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          mk[i][j] = j == k ? r[i] : m[i][j];
+        }
+      }
+      l[k] = (mk[0][0] * (mk[1][1] * mk[2][2] - mk[1][2] * mk[2][1]) -
+               mk[0][1] * (mk[1][0] * mk[2][2] - mk[1][2] * mk[2][0]) +
+               mk[0][2] * (mk[1][0] * mk[2][1] - mk[1][1] * mk[2][0])) /
+        det;
+    }
+    bary[1] = l[0];
+    bary[2] = l[1];
+    bary[3] = l[2];
+    bary[0] = 1 - l[0] - l[1] - l[2];
+    if (*std::min_element(bary, bary + 4) >= -1e-12)
+    {
+      return static_cast<int>(t);
+    }
+  }
+  return -1;
+}
+}
+
+int main()
+{
+  // a cube split into 5 tetrahedra, point scalars, transfer function with an
+  // opacity peak and colour nodes inside the cells
+  const std::vector<double> pts = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1,
+    1 };
+  const std::vector<int64_t> tets = { 0, 1, 3, 4, 1, 2, 3, 6, 1, 4, 5, 6, 3, 4, 6, 7, 1, 3, 4, 6 };
+  const std::vector<double> scalars = { 0.0, 0.3, 0.9, 0.5, 0.7, 1.0, 0.2, 0.6 };
+  ppi::TransferFunction tf;
+  tf.Nodes = { 0.0, 0.4, 0.45, 0.5, 1.0 };
+  tf.Values = { { 1, 0, 0, 0.5 }, { 0, 1, 0, 1.0 }, { 0, 0, 1, 30.0 }, { 1, 1, 0, 0.5 },
+    { 0, 1, 1, 3.0 } };
+  ppi::Mesh mesh;
+  mesh.Points = pts.data();
+  mesh.Tets = tets.data();
+  mesh.NumberOfTets = 5;
+  mesh.Scalars = scalars.data();
+  // orthographic view down -z onto the unit square: clip = (2x-1, 2y-1, -(2z-... ))
+  ppi::View view;
+  const double m[16] = { 2, 0, 0, -1, 0, 2, 0, -1, 0, 0, -1, 0.5, 0, 0, 0, 1 }; // z in [-0.5, 1.5]
+  std::copy(m, m + 16, view.WorldToClip);
+  view.Width = view.Height = 7;
+  std::vector<float> image;
+  ppi::RenderExact(mesh, tf, view, image, 1);
+
+  int failures = 0;
+  double worst = 0;
+  for (int j = 0; j < view.Height; ++j)
+  {
+    for (int i = 0; i < view.Width; ++i)
+    {
+      const double x = (i + 0.5) / view.Width, y = (j + 0.5) / view.Height;
+      // ray from z = 1.5 (near) to z = -0.5 (far); integrate z from 1 down to 0
+      const int n = 200000;
+      const double h = 1.0 / n;
+      double opticalDepth = 0, color[3] = { 0, 0, 0 };
+      auto sample = [&](double z, double out[4]) {
+        const double p[3] = { x, y, z };
+        double b[4];
+        const int t = Locate(pts, tets, p, b);
+        double s = 0;
+        for (int k = 0; k < 4 && t >= 0; ++k)
+        {
+          s += b[k] * scalars[tets[4 * t + k]];
+        }
+        const std::array<double, 4> v = tf.Evaluate(s);
+        for (int c = 0; c < 4; ++c)
+        {
+          out[c] = t >= 0 ? v[c] : 0;
+        }
+      };
+      // midpoint rule for the optical depth, trapezoid for emission, on a fine grid
+      double prev[4];
+      sample(1.0, prev);
+      for (int k = 1; k <= n; ++k)
+      {
+        double cur[4];
+        sample(1.0 - k * h, cur);
+        const double tau = 0.5 * (prev[3] + cur[3]);
+        const double T0 = std::exp(-opticalDepth);
+        opticalDepth += tau * h;
+        const double T1 = std::exp(-opticalDepth);
+        for (int c = 0; c < 3; ++c)
+        {
+          color[c] += 0.5 * (prev[c] * prev[3] * T0 + cur[c] * cur[3] * T1) * h;
+        }
+        std::copy(cur, cur + 4, prev);
+      }
+      const double want[4] = { color[0], color[1], color[2], 1 - std::exp(-opticalDepth) };
+      for (int c = 0; c < 4; ++c)
+      {
+        const double got = image[4 * (j * view.Width + i) + c];
+        const double err = std::abs(got - want[c]);
+        worst = std::max(worst, err);
+        if (err > 2e-5)
+        {
+          std::printf("FAIL pixel (%d,%d) channel %d: reference %.9f quadrature %.9f\n", i, j, c, got,
+            want[c]);
+          ++failures;
+        }
+      }
+    }
+  }
+  std::printf("49 rays through 5 tetrahedra: worst |reference - quadrature| = %.3g (bound 2e-5)\n",
+    worst);
+  std::printf("%d failures\n", failures);
+  return failures == 0 ? 0 : 1;
+}

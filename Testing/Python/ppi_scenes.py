@@ -1,0 +1,161 @@
+"""Scenes and helpers shared by the Python tests, the demo and the benchmark.
+
+Import with /usr/bin/python3 after `. build/env.sh`.
+"""
+import time
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+from partialpreintegration import (vtkPartialPreIntegrationMapper,
+                                   vtkPartialPreIntegrationReference)
+
+# Strict image comparison (vtkImageDifference with no per-pixel threshold, no
+# shifts, no averaging); VTK's defaults pass flipped and other mappers' images.
+IMAGE_THRESHOLD = 1.0
+
+
+def wavelet(n=21):
+    """VTK's wavelet on an n^3 grid, tetrahedralized: 6 (n-1)^3 tetrahedra."""
+    src = vtk.vtkRTAnalyticSource()
+    h = n // 2
+    src.SetWholeExtent(-h, n - 1 - h, -h, n - 1 - h, -h, n - 1 - h)
+    tetra = vtk.vtkDataSetTriangleFilter()
+    tetra.SetInputConnection(src.GetOutputPort())
+    tetra.Update()
+    return tetra.GetOutput()
+
+
+def wavelet_property(unit_distance=1.0):
+    """The default scene's transfer function (same as Testing/Cxx/ppiTestScenes.h)."""
+    prop = vtk.vtkVolumeProperty()
+    color = vtk.vtkColorTransferFunction()
+    for p in [(37, .10, .20, .90), (130, .20, .90, .90), (180, 1, 1, .30), (277, 1, .10, .05)]:
+        color.AddRGBPoint(*p)
+    opacity = vtk.vtkPiecewiseFunction()
+    for p in [(37, 0), (100, 0), (140, .15), (160, .02), (220, .4), (277, 1)]:
+        opacity.AddPoint(*p)
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(unit_distance)
+    prop.ShadeOff()
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+class Scene:
+    """A render window, renderer and volume around one mapper."""
+
+    def __init__(self, grid, prop, mapper, size=(300, 300)):
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetSize(*size)
+        self.window.SetMultiSamples(0)
+        self.window.OffScreenRenderingOn()
+        self.renderer = vtk.vtkRenderer()
+        self.renderer.SetBackground(0, 0, 0)
+        self.window.AddRenderer(self.renderer)
+        self.grid, self.prop, self.mapper = grid, prop, mapper
+        mapper.SetInputData(grid)
+        self.volume = vtk.vtkVolume()
+        self.volume.SetMapper(mapper)
+        self.volume.SetProperty(prop)
+        self.renderer.AddVolume(self.volume)
+        self.camera = self.renderer.GetActiveCamera()
+
+    def default_view(self, azimuth=30, elevation=20, dolly=1.3):
+        cam = self.camera
+        cam.SetPosition(0, 0, 1)
+        cam.SetFocalPoint(0, 0, 0)
+        cam.SetViewUp(0, 1, 0)
+        self.renderer.ResetCamera()
+        cam.Azimuth(azimuth)
+        cam.Elevation(elevation)
+        cam.OrthogonalizeViewUp()
+        cam.Dolly(dolly)
+        self.renderer.ResetCameraClippingRange()
+
+    def render_timed(self, frames=5):
+        """First frame time, then the median of `frames` frames (camera nudged)."""
+        t = time.perf_counter()
+        self.window.Render()
+        first = time.perf_counter() - t
+        times = []
+        for k in range(frames):
+            self.camera.Azimuth(1e-3 if k % 2 == 0 else -1e-3)
+            t = time.perf_counter()
+            self.window.Render()
+            times.append(time.perf_counter() - t)
+        return first, float(np.median(times))
+
+    def rgb(self):
+        """The window's RGB image as uint8 (rows bottom to top)."""
+        grab = vtk.vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.Update()
+        img = grab.GetOutput()
+        w, h, _ = img.GetDimensions()
+        return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, 3).copy(), img
+
+    def float_image(self):
+        """Our mapper's last volume-only image, premultiplied float RGBA."""
+        arr = vtk.vtkFloatArray()
+        if not self.mapper.GetLastImage(self.window, arr):
+            raise RuntimeError("no float image")
+        w, h = self.mapper.GetLastImageSize()
+        return vtk_to_numpy(arr).reshape(h, w, 4).copy()
+
+    def exact(self):
+        """The exact reference image for the current camera (premultiplied RGBA)."""
+        w, h = self.window.GetSize()
+        out = vtk.vtkFloatArray()
+        ref = vtkPartialPreIntegrationReference()
+        if not ref.Render(self.grid, self.prop, self.camera, w, h, out):
+            raise RuntimeError("reference failed")
+        return vtk_to_numpy(out).reshape(h, w, 4).copy()
+
+
+def errors(image, exact):
+    """Max and RMS error (RGBA, 0..1) and the share of pixels off by > 1/255."""
+    d = np.abs(image.astype(np.float64) - exact)
+    return {"max": float(d.max()), "rms": float(np.sqrt((d ** 2).mean())),
+            "over_1_255": float((d.max(axis=2) > 1.0 / 255).mean())}
+
+
+def window_rgba(rgb):
+    """uint8 RGB window image over black -> float RGBA comparable with an exact image."""
+    c = rgb.astype(np.float64) / 255.0
+    return c
+
+
+def compare_with_baseline(vtk_image, baseline):
+    """vtkImageDifference error against a PNG baseline, strict settings."""
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(baseline)
+    reader.Update()
+    diff = vtk.vtkImageDifference()
+    diff.SetInputData(vtk_image)
+    diff.SetImageData(reader.GetOutput())
+    diff.SetThreshold(0)
+    diff.AllowShiftOff()
+    diff.AveragingOff()
+    diff.Update()
+    return diff.GetThresholdedError()
+
+
+def write_png(array, path):
+    """Write an HxWx3/4 float (0..1) or uint8 array (rows bottom to top) as PNG."""
+    a = np.asarray(array)
+    if a.dtype != np.uint8:
+        a = np.clip(np.rint(a * 255.0), 0, 255).astype(np.uint8)
+    h, w, c = a.shape
+    img = vtk.vtkImageData()
+    img.SetDimensions(w, h, 1)
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    img.GetPointData().SetScalars(numpy_to_vtk(a.reshape(-1, c), deep=True))
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(img)
+    writer.Write()
