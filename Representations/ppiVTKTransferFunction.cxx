@@ -37,7 +37,7 @@ bool HasShapedSegments(vtkColorTransferFunction* ctf, vtkPiecewiseFunction* pwf)
 }
 
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
-  TransferFunction& tf, std::string& error)
+  Attenuation convention, TransferFunction& tf, std::string& error)
 {
   tf.Nodes.clear();
   tf.Values.clear();
@@ -101,6 +101,17 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
       xs.insert(lo + (hi - lo) * i / 4096.0);
     }
   }
+  if (convention == Attenuation::Logarithmic && xs.size() > 1)
+  {
+    std::vector<double> base(xs.begin(), xs.end());
+    for (size_t i = 0; i + 1 < base.size(); ++i)
+    {
+      for (int k = 1; k < LogarithmicSubdivisions; ++k)
+      {
+        xs.insert(base[i] + (base[i + 1] - base[i]) * k / LogarithmicSubdivisions);
+      }
+    }
+  }
   for (double x : xs)
   {
     double rgb[3] = { 1, 1, 1 };
@@ -114,7 +125,10 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
     }
     const double opacity = std::min(1.0, std::max(0.0, pwf->GetValue(x)));
     tf.Nodes.push_back(x);
-    tf.Values.push_back({ rgb[0], rgb[1], rgb[2], opacity / unit });
+    const double tau = convention == Attenuation::Linear
+      ? opacity / unit
+      : (opacity >= 1.0 ? HUGE_VAL : -std::log1p(-opacity) / unit);
+    tf.Values.push_back({ rgb[0], rgb[1], rgb[2], tau });
   }
   return true;
 }

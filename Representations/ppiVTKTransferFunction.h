@@ -15,14 +15,28 @@ class vtkVolumeProperty;
 
 namespace ppi
 {
+/// How opacity becomes attenuation per unit length.
+enum class Attenuation
+{
+  Linear,     ///< tau = opacity / unit distance (VTK's unstructured-grid mappers)
+  Logarithmic ///< tau = -ln(1 - opacity) / unit distance (image volume rendering)
+};
+
+/// Sub-intervals per transfer-function interval with the logarithmic
+/// convention, where tau is not linear between nodes.
+constexpr int LogarithmicSubdivisions = 32;
+
 /**
- * tau = opacity / ScalarOpacityUnitDistance. Nodes are the union of the colour
+ * tau = opacity / ScalarOpacityUnitDistance, or -ln(1 - opacity) / unit distance
+ * (opacity 1: tau = +inf) with the logarithmic convention, which is then made
+ * piecewise linear on LogarithmicSubdivisions sub-nodes per interval (the
+ * function both the GPU and the reference integrate). Nodes are the union of the colour
  * and opacity nodes; a function with non-default midpoint/sharpness is sampled
  * at 4096 nodes instead. dataRange extends the domain when clamping is off.
  * Returns false with a message for an invalid property (unit distance <= 0).
  */
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
-  TransferFunction& tf, std::string& error);
+  Attenuation convention, TransferFunction& tf, std::string& error);
 }
 
 #endif

@@ -132,13 +132,17 @@ public:
   vtkMTimeType MapperTime = 0;
   vtkMTimeType TransferFunctionTime = 0;
   vtkVolumeProperty* Property = nullptr;
+  int Convention = -1;
+  ppi::TransferFunction TF;      // what the GPU integrates (and the reference)
+  bool NeedsSplit = false;       // some node strictly inside some cell's scalar range
+  bool ConstantTau = false;      // one attenuation everywhere
   int TransferFunctionSamples = 0;
   double TransferFunctionDomain[2] = { 0, 1 };
   int PsiTextureSize = 0;
   vtkOpenGLRenderWindow* Context = nullptr;
   bool Valid = false;
 
-  TextureBuffer PointTB, TetTB, OrderTB, CellScalarTB;
+  TextureBuffer PointTB, TetTB, OrderTB, CellScalarTB, NodePositionTB, NodeValueTB;
   vtkNew<vtkTextureObject> TransferFunctionTexture;
   vtkNew<vtkTextureObject> PsiTexture;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
@@ -156,6 +160,8 @@ public:
       this->TetTB.Release();
       this->OrderTB.Release();
       this->CellScalarTB.Release();
+      this->NodePositionTB.Release();
+      this->NodeValueTB.Release();
     }
     this->TransferFunctionTexture->ReleaseGraphicsResources(win);
     this->PsiTexture->ReleaseGraphicsResources(win);
@@ -168,6 +174,7 @@ public:
     this->GeometryTime = this->ScalarTime = this->TransferFunctionTime = 0;
     this->ScalarArray = nullptr;
     this->Property = nullptr;
+    this->Convention = -1;
     this->PsiTextureSize = 0;
     this->Context = nullptr;
   }
@@ -188,12 +195,19 @@ vtkPartialPreIntegrationMapper::~vtkPartialPreIntegrationMapper()
 void vtkPartialPreIntegrationMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "IntegrationMode: "
-     << (this->IntegrationMode == AVERAGE ? "Average" : "PartialPreIntegration") << "\n";
+  const char* modes[] = { "Average", "PartialPreIntegration", "Exact" };
+  os << indent << "IntegrationMode: " << modes[this->IntegrationMode] << "\n";
+  os << indent << "SplitAtTransferFunctionNodes: " << this->SplitAtTransferFunctionNodes << "\n";
+  os << indent << "AttenuationConvention: "
+     << (this->AttenuationConvention == LINEAR ? "Linear" : "Logarithmic") << "\n";
   os << indent << "PsiTableSize: " << this->PsiTableSize << "\n";
   os << indent << "TransferFunctionSize: " << this->TransferFunctionSize << "\n";
   os << indent << "GPUMemoryBytes: " << this->GPUMemoryBytes << "\n";
   os << indent << "NumberOfCellsRendered: " << this->NumberOfCellsRendered << "\n";
+  os << indent << "Uploads: geometry " << this->GeometryUploadCount << ", scalars "
+     << this->ScalarUploadCount << ", transfer function " << this->TransferFunctionUploadCount
+     << ", Psi table " << this->PsiTableUploadCount << "; shader builds " << this->ShaderBuildCount
+     << "\n";
 }
 
 void vtkPartialPreIntegrationMapper::SetPsiTableSize(int n)
@@ -407,17 +421,50 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     return;
   }
 
-  // 2. Transfer function as a float texture, rebuilt when the property changed.
-  ppi::TransferFunction tf;
-  std::string error;
-  if (!ppi::TransferFunctionFromProperty(property, I.ScalarRange, tf, error))
+  // 2. Transfer function: what the GPU integrates, rebuilt only when changed.
+  const vtkMTimeType tfTime = property->GetMTime();
+  const bool tfChanged = I.Property != property || I.TransferFunctionTime != tfTime ||
+    I.Convention != this->AttenuationConvention || scalarsChanged || I.Context != win ||
+    I.TransferFunctionSamples != this->TransferFunctionSize;
+  if (tfChanged)
   {
-    vtkErrorMacro("Invalid volume property: " << error);
-    return;
+    std::string error;
+    const ppi::Attenuation convention = this->AttenuationConvention == LINEAR
+      ? ppi::Attenuation::Linear
+      : ppi::Attenuation::Logarithmic;
+    if (!ppi::TransferFunctionFromProperty(property, I.ScalarRange, convention, I.TF, error))
+    {
+      vtkErrorMacro("Invalid volume property: " << error);
+      I.Property = nullptr;
+      return;
+    }
+    const std::vector<double>& nodes = I.TF.Nodes;
+    I.ConstantTau = !nodes.empty();
+    for (const auto& v : I.TF.Values)
+    {
+      I.ConstantTau = I.ConstantTau && v[3] == I.TF.Values.front()[3];
+    }
+    // does a node fall strictly inside some cell's scalar range?
+    I.NeedsSplit = false;
+    if (!I.CellData && nodes.size() > 0)
+    {
+      for (size_t c = 0; c < I.Tets.size() && !I.NeedsSplit; c += 4)
+      {
+        float lo = I.Points[4 * I.Tets[c] + 3], hi = lo;
+        for (int k = 1; k < 4; ++k)
+        {
+          const float v = I.Points[4 * I.Tets[c + k] + 3];
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+        const auto it = std::upper_bound(nodes.begin(), nodes.end(), static_cast<double>(lo));
+        I.NeedsSplit = it != nodes.end() && *it < hi;
+      }
+    }
   }
-  if (tf.Nodes.empty())
+  if (I.TF.Nodes.empty())
   {
-    return; // no opacity anywhere
+    return; // no opacity anywhere: nothing is visible
   }
 
   I.Context = win;
@@ -425,6 +472,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   if (geometryChanged)
   {
     I.TetTB.Upload(I.Tets, GL_RGBA32UI);
+    ++this->GeometryUploadCount;
   }
   if (scalarsChanged)
   {
@@ -435,13 +483,13 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     }
     I.ScalarArray = scalars;
     I.ScalarTime = scalars->GetMTime();
+    ++this->ScalarUploadCount;
   }
-  const vtkMTimeType tfTime = property->GetMTime();
-  if (I.Property != property || I.TransferFunctionTime != tfTime ||
-    I.TransferFunctionSamples != this->TransferFunctionSize || scalarsChanged)
+  if (tfChanged)
   {
+    // sampled texture (used when segments are not split) ...
     const int n = this->TransferFunctionSize;
-    double lo = tf.Nodes.front(), hi = tf.Nodes.back();
+    double lo = I.TF.Nodes.front(), hi = I.TF.Nodes.back();
     if (!(hi > lo))
     {
       hi = lo + 1.0;
@@ -449,7 +497,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     std::vector<float> texels(4 * static_cast<size_t>(n));
     for (int i = 0; i < n; ++i)
     {
-      const std::array<double, 4> v = tf.Evaluate(lo + (hi - lo) * i / (n - 1.0));
+      const std::array<double, 4> v = I.TF.Evaluate(lo + (hi - lo) * i / (n - 1.0));
       for (int c = 0; c < 4; ++c)
       {
         texels[4 * i + c] = static_cast<float>(std::min(v[c], 1e30));
@@ -465,15 +513,29 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     tex->SetMinificationFilter(vtkTextureObject::Linear);
     tex->SetMagnificationFilter(vtkTextureObject::Linear);
     tex->Create2DFromRaw(n, 1, 4, VTK_FLOAT, texels.data());
+    // ... and the nodes themselves (used when they are)
+    std::vector<float> positions(I.TF.Nodes.begin(), I.TF.Nodes.end());
+    std::vector<float> values;
+    for (const auto& v : I.TF.Values)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        values.push_back(static_cast<float>(std::min(v[c], 1e30)));
+      }
+    }
+    I.NodePositionTB.Upload(positions, GL_R32F);
+    I.NodeValueTB.Upload(values, GL_RGBA32F);
     I.TransferFunctionDomain[0] = lo;
     I.TransferFunctionDomain[1] = hi;
     I.TransferFunctionSamples = n;
     I.TransferFunctionTime = tfTime;
     I.Property = property;
+    I.Convention = this->AttenuationConvention;
+    ++this->TransferFunctionUploadCount;
   }
 
   // 3. Psi table: built once per size in the process, uploaded once per size.
-  const bool needPsi = this->IntegrationMode == PARTIAL_PRE_INTEGRATION;
+  const bool needPsi = this->IntegrationMode == PARTIAL_PRE_INTEGRATION && !I.ConstantTau;
   if (needPsi && I.PsiTextureSize != this->PsiTableSize)
   {
     const int n = this->PsiTableSize;
@@ -489,6 +551,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     tex->SetMagnificationFilter(vtkTextureObject::Linear);
     tex->Create2DFromRaw(n, n, 1, VTK_FLOAT, const_cast<float*>(table.data()));
     I.PsiTextureSize = n;
+    ++this->PsiTableUploadCount;
   }
 
   // 4. Matrices: model (re-centred) to view, view to clip, in double.
@@ -532,6 +595,9 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   I.OrderTB.Upload(I.Order, GL_R32UI);
 
   // 6. Shader program for this set of features.
+  const bool split = this->SplitAtTransferFunctionNodes && I.NeedsSplit &&
+    this->IntegrationMode != AVERAGE && !I.CellData;
+  const bool constantTau = I.ConstantTau && this->IntegrationMode != AVERAGE;
   std::ostringstream defines;
   defines << "#define PPI_MODE " << this->IntegrationMode << "\n";
   if (perspective)
@@ -542,6 +608,17 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   {
     defines << "#define PPI_CELL_SCALARS\n";
   }
+  if (split)
+  {
+    defines << "#define PPI_SPLIT\n";
+  }
+  if (constantTau)
+  {
+    defines << "#define PPI_CONSTANT_TAU\n";
+  }
+  this->LastRenderSplit = split;
+  this->LastRenderConstantAttenuation = constantTau;
+  this->LastRenderCellScalars = I.CellData;
   if (!I.Program || I.ProgramKey != defines.str())
   {
     std::string vs = ppiTetraVS, gs = ppiTetraGS, fs = ppiTetraFS;
@@ -550,6 +627,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     I.Program = win->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), gs.c_str());
     I.ProgramKey = defines.str();
     I.VAO->ShaderProgramChanged();
+    ++this->ShaderBuildCount;
     if (!I.Program)
     {
       vtkErrorMacro("Could not build the partial pre-integration shaders");
@@ -616,8 +694,25 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     const float tfScale = static_cast<float>((n - 1.0) / (n * (hi - lo)));
     const float tfMap[2] = { tfScale, static_cast<float>(0.5 / n - lo * (n - 1.0) / (n * (hi - lo))) };
     prog->SetUniform2f("transferFunctionMap", tfMap);
-    I.TransferFunctionTexture->Activate();
-    prog->SetUniformi("transferFunctionTexture", I.TransferFunctionTexture->GetTextureUnit());
+    if (split)
+    {
+      I.NodePositionTB.Activate(win);
+      prog->SetUniformi("nodePositions", I.NodePositionTB.Unit);
+      I.NodeValueTB.Activate(win);
+      prog->SetUniformi("nodeValues", I.NodeValueTB.Unit);
+      prog->SetUniformi("nodeCount", static_cast<int>(I.TF.Nodes.size()));
+      prog->SetUniformi("maxPieces", 1024);
+    }
+    else
+    {
+      I.TransferFunctionTexture->Activate();
+      prog->SetUniformi("transferFunctionTexture", I.TransferFunctionTexture->GetTextureUnit());
+    }
+    if (this->IntegrationMode == EXACT)
+    {
+      static const std::vector<float> series = ppi::PsiSeriesCoefficients(5);
+      prog->SetUniform1fv("psiSeries", static_cast<int>(series.size()), series.data());
+    }
     if (needPsi)
     {
       const int pn = I.PsiTextureSize;
@@ -650,7 +745,15 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     {
       I.PsiTexture->Deactivate();
     }
-    I.TransferFunctionTexture->Deactivate();
+    if (split)
+    {
+      I.NodeValueTB.Deactivate(win);
+      I.NodePositionTB.Deactivate(win);
+    }
+    else
+    {
+      I.TransferFunctionTexture->Deactivate();
+    }
   }
   ostate->PopFramebufferBindings();
 

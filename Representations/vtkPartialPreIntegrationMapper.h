@@ -40,19 +40,57 @@ public:
   {
     AVERAGE = 0,                 ///< Shirley-Tuchman average colour and attenuation
     PARTIAL_PRE_INTEGRATION = 1, ///< linear colour and attenuation, Psi from the table
+    EXACT = 2,                   ///< linear colour and attenuation, Psi in closed form
+  };
+
+  enum AttenuationConventions
+  {
+    LINEAR = 0,      ///< tau = opacity / unit distance (VTK's unstructured-grid mappers)
+    LOGARITHMIC = 1, ///< tau = -ln(1 - opacity) / unit distance (image volume rendering)
   };
 
   ///@{
   /**
-   * How each ray segment is integrated. Default: PARTIAL_PRE_INTEGRATION.
+   * How each ray segment is integrated. Default: PARTIAL_PRE_INTEGRATION
+   * (Psi from the table); EXACT evaluates Psi in closed form per fragment
+   * (erfcx/Dawson in float, no table): the accuracy ceiling of the GPU path;
+   * AVERAGE is the Shirley-Tuchman approximation of VTK's mapper.
    */
-  vtkSetClampMacro(IntegrationMode, int, AVERAGE, PARTIAL_PRE_INTEGRATION);
+  vtkSetClampMacro(IntegrationMode, int, AVERAGE, EXACT);
   vtkGetMacro(IntegrationMode, int);
   void SetIntegrationModeToAverage() { this->SetIntegrationMode(AVERAGE); }
   void SetIntegrationModeToPartialPreIntegration()
   {
     this->SetIntegrationMode(PARTIAL_PRE_INTEGRATION);
   }
+  void SetIntegrationModeToExact() { this->SetIntegrationMode(EXACT); }
+  ///@}
+
+  ///@{
+  /**
+   * Split each segment at every colour and opacity node it crosses and
+   * integrate the pieces separately: exact for piecewise-linear transfer
+   * functions (up to the table error). On by default; the split loop is only
+   * compiled in when some node falls inside some cell's scalar range. Not used
+   * by AVERAGE mode.
+   */
+  vtkSetMacro(SplitAtTransferFunctionNodes, bool);
+  vtkGetMacro(SplitAtTransferFunctionNodes, bool);
+  vtkBooleanMacro(SplitAtTransferFunctionNodes, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How opacity becomes attenuation: LINEAR (default, tau = opacity / unit
+   * distance, as VTK's unstructured-grid mappers) or LOGARITHMIC
+   * (tau = -ln(1 - opacity) / unit distance, what image volume rendering
+   * implies, so one transfer function looks the same on image data; opacity 1
+   * is opaque).
+   */
+  vtkSetClampMacro(AttenuationConvention, int, LINEAR, LOGARITHMIC);
+  vtkGetMacro(AttenuationConvention, int);
+  void SetAttenuationConventionToLinear() { this->SetAttenuationConvention(LINEAR); }
+  void SetAttenuationConventionToLogarithmic() { this->SetAttenuationConvention(LOGARITHMIC); }
   ///@}
 
   ///@{
@@ -93,11 +131,37 @@ public:
   /// Number of cells drawn in the last render (non-degenerate tetrahedra).
   vtkGetMacro(NumberOfCellsRendered, vtkIdType);
 
+  ///@{
+  /**
+   * What the last render needed (its shader features) and how often each GPU
+   * object was (re)built since construction: for tests of "only the work the
+   * scene requires" and "nothing rebuilt that did not change".
+   */
+  vtkGetMacro(LastRenderSplit, bool);
+  vtkGetMacro(LastRenderConstantAttenuation, bool);
+  vtkGetMacro(LastRenderCellScalars, bool);
+  vtkGetMacro(GeometryUploadCount, int);
+  vtkGetMacro(ScalarUploadCount, int);
+  vtkGetMacro(TransferFunctionUploadCount, int);
+  vtkGetMacro(PsiTableUploadCount, int);
+  vtkGetMacro(ShaderBuildCount, int);
+  ///@}
+
 protected:
   vtkPartialPreIntegrationMapper();
   ~vtkPartialPreIntegrationMapper() override;
 
   int IntegrationMode = PARTIAL_PRE_INTEGRATION;
+  bool SplitAtTransferFunctionNodes = true;
+  int AttenuationConvention = LINEAR;
+  bool LastRenderSplit = false;
+  bool LastRenderConstantAttenuation = false;
+  bool LastRenderCellScalars = false;
+  int GeometryUploadCount = 0;
+  int ScalarUploadCount = 0;
+  int TransferFunctionUploadCount = 0;
+  int PsiTableUploadCount = 0;
+  int ShaderBuildCount = 0;
   int PsiTableSize = 512;
   int TransferFunctionSize = 4096;
   int LastImageSize[2] = { 0, 0 };

@@ -31,6 +31,8 @@ void vtkPartialPreIntegrationReference::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(active scalars)") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "AttenuationConvention: "
+     << (this->AttenuationConvention == 0 ? "Linear" : "Logarithmic") << "\n";
 }
 
 bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
@@ -122,7 +124,10 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   }
   ppi::TransferFunction tf;
   std::string error;
-  if (!ppi::TransferFunctionFromProperty(property, range, tf, error))
+  const ppi::Attenuation convention = this->AttenuationConvention == 0
+    ? ppi::Attenuation::Linear
+    : ppi::Attenuation::Logarithmic;
+  if (!ppi::TransferFunctionFromProperty(property, range, convention, tf, error))
   {
     vtkErrorMacro("Invalid volume property: " << error);
     return false;

@@ -37,6 +37,13 @@ public:
   ///@}
 
   ///@{
+  /// Attenuation convention, as vtkPartialPreIntegrationMapper's: 0 linear
+  /// (tau = opacity / unit distance, default), 1 logarithmic (-ln(1 - opacity)).
+  vtkSetClampMacro(AttenuationConvention, int, 0, 1);
+  vtkGetMacro(AttenuationConvention, int);
+  ///@}
+
+  ///@{
   /// Worker threads; 0 (default) uses every hardware thread.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -56,6 +63,7 @@ protected:
 
   char* ArrayName = nullptr;
   int NumberOfThreads = 0;
+  int AttenuationConvention = 0;
 
 private:
   vtkPartialPreIntegrationReference(const vtkPartialPreIntegrationReference&) = delete;

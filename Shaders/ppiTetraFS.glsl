@@ -4,8 +4,15 @@
 // Integrates the ray segment through one tetrahedron: exact entry and exit
 // (Cyrus-Beck on the barycentric half-spaces and the near plane), scalars at
 // both ends, colour and attenuation from the transfer function, then
-//   PPI_MODE 1: partial pre-integration with the Psi table,
-//   PPI_MODE 0: the average colour/attenuation approximation.
+//   PPI_MODE 0: the average colour/attenuation approximation (VTK's),
+//   PPI_MODE 1: partial pre-integration, Psi from the table,
+//   PPI_MODE 2: partial pre-integration, Psi in closed form (float).
+// Features chosen per render by the mapper (only what the scene needs):
+//   PPI_PERSPECTIVE    rays from the eye, else parallel rays
+//   PPI_SPLIT          split the segment at every transfer-function node
+//   PPI_CONSTANT_TAU   attenuation is the same everywhere: Psi(a,a) closed form
+//   PPI_CELL_SCALARS   one scalar per cell: constant colour and attenuation
+//   PPI_OPAQUE_DEPTH   stop segments at the opaque geometry's depth
 // Output is premultiplied RGBA for back-to-front "over" blending.
 in vec3 positionVC;
 flat in vec4 bary0;
@@ -18,8 +25,25 @@ uniform vec3 eyeVC;        // perspective: the eye; parallel: the direction of v
 uniform vec4 nearPlaneVC;  // inside where dot(xyz, x) + w >= 0
 uniform sampler2D transferFunctionTexture; // rgb: colour, a: attenuation per unit length
 uniform vec2 transferFunctionMap;          // texture coordinate = s * x + y
+#if PPI_MODE == 1
 uniform sampler2D psiTexture;
 uniform vec2 psiMap;                        // texture coordinate = u * x + y
+#endif
+#if PPI_MODE == 2
+uniform float psiSeries[21];                // Psi = sum_n sum_k c[n(n+1)/2 + k] a^(n-k) b^k, n <= 5
+#endif
+#ifdef PPI_SPLIT
+uniform samplerBuffer nodePositions;        // sorted scalar values of the nodes
+uniform samplerBuffer nodeValues;           // rgb, tau at each node
+uniform int nodeCount;
+uniform int maxPieces;
+#endif
+#ifdef PPI_OPAQUE_DEPTH
+uniform sampler2D opaqueDepthTexture;       // window depth of opaque geometry
+uniform ivec2 depthOrigin;                  // this viewport's offset in that texture
+uniform vec2 viewportScale;                 // 2 / viewport size
+uniform mat4 DCVCMatrix;                    // clip to view (inverse projection)
+#endif
 
 void clipHalfSpace(vec4 plane, vec3 o, vec3 d, inout float tIn, inout float tOut)
 {
@@ -39,6 +63,170 @@ void clipHalfSpace(vec4 plane, vec3 o, vec3 d, inout float tIn, inout float tOut
   }
 }
 
+#ifdef PPI_SPLIT
+float nodePosition(int i)
+{
+  return texelFetch(nodePositions, i).r;
+}
+
+// index of the first node with position > s (nodeCount if none)
+int upperBound(float s)
+{
+  int lo = 0;
+  int hi = nodeCount;
+  while (lo < hi)
+  {
+    int mid = (lo + hi) / 2;
+    if (nodePosition(mid) > s)
+    {
+      hi = mid;
+    }
+    else
+    {
+      lo = mid + 1;
+    }
+  }
+  return lo;
+}
+
+// the piecewise-linear transfer function, exactly, given upperBound(s)
+vec4 transferFunctionAt(float s, int upper)
+{
+  if (upper == 0)
+  {
+    return texelFetch(nodeValues, 0);
+  }
+  if (upper >= nodeCount)
+  {
+    return texelFetch(nodeValues, nodeCount - 1);
+  }
+  float x0 = nodePosition(upper - 1);
+  float x1 = nodePosition(upper);
+  return mix(texelFetch(nodeValues, upper - 1), texelFetch(nodeValues, upper), (s - x0) / (x1 - x0));
+}
+
+vec4 transferFunction(float s)
+{
+  return transferFunctionAt(s, upperBound(s));
+}
+#else
+vec4 transferFunction(float s)
+{
+  return textureLod(transferFunctionTexture, vec2(s * transferFunctionMap.x + transferFunctionMap.y, 0.5), 0.0);
+}
+#endif
+
+#if PPI_MODE == 2
+// exp(x^2) erfc(x), x >= 0, relative error < 1.2e-7 (Numerical Recipes' erfcc
+// with the exp(-x^2) factor removed analytically).
+float erfcx(float x)
+{
+  float t = 1.0 / (1.0 + 0.5 * x);
+  return t * exp(-1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418 +
+    t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 +
+    t * (-0.82215223 + t * 0.17087277)))))))));
+}
+
+// Dawson's integral, x >= 0 (Rybicki's method, h = 0.4, relative error ~2e-7).
+float dawson(float x)
+{
+  if (x < 0.2)
+  {
+    float x2 = x * x;
+    return x * (1.0 - 0.666666667 * x2 * (1.0 - 0.4 * x2 * (1.0 - 0.285714286 * x2)));
+  }
+  if (x > 50.0)
+  {
+    return 0.5 / x * (1.0 + 0.5 / (x * x));
+  }
+  const float h = 0.4;
+  float n0 = 2.0 * floor(0.5 * x / h + 0.5);
+  float xp = x - n0 * h;
+  float e1 = exp(2.0 * xp * h);
+  float e2 = e1 * e1;
+  float d1 = n0 + 1.0;
+  float d2 = d1 - 2.0;
+  float sum = 0.0;
+  // c_i = exp(-((2i - 1) h)^2)
+  const float c[6] = float[6](0.852143789, 0.236927759, 0.0183156389, 0.000393669041,
+    2.35177459e-06, 3.90893843e-09);
+  for (int i = 0; i < 6; ++i)
+  {
+    sum += c[i] * (e1 / d1 + 1.0 / (d2 * e1));
+    d1 += 2.0;
+    d2 -= 2.0;
+    e1 *= e2;
+  }
+  return 0.5641895835 * exp(-xp * xp) * sum;
+}
+
+// Psi(a, b) in closed form, float (see Representations/Core/ppiPsi.cxx)
+float psiExact(float a, float b, float zeta)
+{
+  float s = a + b;
+  if (s < 0.25)
+  {
+    float value = 0.0;
+    float an[6];
+    an[0] = 1.0;
+    for (int n = 1; n < 6; ++n)
+    {
+      an[n] = an[n - 1] * a;
+    }
+    for (int n = 5; n >= 0; --n)
+    {
+      float term = 0.0;
+      float bk = 1.0;
+      for (int k = 0; k <= n; ++k)
+      {
+        term += psiSeries[n * (n + 1) / 2 + k] * an[n - k] * bk;
+        bk *= b;
+      }
+      value += term;
+    }
+    return value;
+  }
+  if (isinf(s))
+  {
+    return 0.0;
+  }
+  float d = b - a;
+  if (abs(d) <= 1.0e-6 * s)
+  {
+    float m = 0.5 * s;
+    return (1.0 - exp(-m)) / m;
+  }
+  float r = sqrt(2.0 * abs(d));
+  if (d > 0.0)
+  {
+    return 1.77245385 / r * (erfcx(a / r) - zeta * erfcx(b / r)); // sqrt(pi / (2d))
+  }
+  return 2.0 / r * (dawson(a / r) - zeta * dawson(b / r));
+}
+#endif
+
+// Premultiplied colour and opacity of a segment of length D along which colour
+// and attenuation vary linearly from front to back.
+vec4 integrate(vec4 front, vec4 back, float D)
+{
+  float a = front.a * D;
+  float b = back.a * D;
+  float zeta = exp(-0.5 * (a + b));
+#if PPI_MODE == 0
+  return vec4(0.5 * (front.rgb + back.rgb) * (1.0 - zeta), 1.0 - zeta);
+#else
+#ifdef PPI_CONSTANT_TAU
+  float psi = a < 1.0e-3 ? 1.0 - a * (0.5 - a / 6.0) : (1.0 - exp(-a)) / a;
+#elif PPI_MODE == 1
+  vec2 u = 1.0 - inversesqrt(1.0 + vec2(a, b));
+  float psi = textureLod(psiTexture, u * psiMap.x + psiMap.y, 0.0).r;
+#else
+  float psi = psiExact(a, b, zeta);
+#endif
+  return vec4(front.rgb * (1.0 - psi) + back.rgb * (psi - zeta), 1.0 - zeta);
+#endif
+}
+
 void main()
 {
 #ifdef PPI_PERSPECTIVE
@@ -55,24 +243,71 @@ void main()
   clipHalfSpace(bary2, o, d, tIn, tOut);
   clipHalfSpace(bary3, o, d, tIn, tOut);
   clipHalfSpace(nearPlaneVC, o, d, tIn, tOut);
+#ifdef PPI_OPAQUE_DEPTH
+  {
+    // the opaque surface seen through this pixel, in view coordinates
+    float depth = texelFetch(opaqueDepthTexture, ivec2(gl_FragCoord.xy) + depthOrigin, 0).r;
+    if (depth < 1.0)
+    {
+      vec4 ndc = vec4(gl_FragCoord.xy * viewportScale - 1.0, 2.0 * depth - 1.0, 1.0);
+      vec4 view = DCVCMatrix * ndc;
+      // the surface point lies on this pixel's ray: stop where the ray reaches its view depth
+      float z = view.z / view.w;
+      if (d.z < 0.0)
+      {
+        tOut = min(tOut, (z - o.z) / d.z);
+      }
+    }
+  }
+#endif
   if (!(tOut > tIn))
   {
     discard;
   }
+  float D = (tOut - tIn) * length(d);
+#ifdef PPI_CELL_SCALARS
+  vec4 value = transferFunction(scalarPlane.w);
+  float zeta = exp(-value.a * D);
+  gl_FragData[0] = vec4(value.rgb * (1.0 - zeta), 1.0 - zeta);
+#else
   float sF = dot(scalarPlane.xyz, o + tIn * d) + scalarPlane.w;
   float sB = dot(scalarPlane.xyz, o + tOut * d) + scalarPlane.w;
-  float D = (tOut - tIn) * length(d);
-  vec4 front = textureLod(transferFunctionTexture, vec2(sF * transferFunctionMap.x + transferFunctionMap.y, 0.5), 0.0);
-  vec4 back = textureLod(transferFunctionTexture, vec2(sB * transferFunctionMap.x + transferFunctionMap.y, 0.5), 0.0);
-  float a = front.a * D;
-  float b = back.a * D;
-  float zeta = exp(-0.5 * (a + b));
-#if PPI_MODE == 0
-  vec3 color = 0.5 * (front.rgb + back.rgb) * (1.0 - zeta);
+#ifdef PPI_SPLIT
+  // pieces between consecutive nodes, composited front to back
+  int upper = upperBound(sF);
+  vec4 front = transferFunctionAt(sF, upper);
+  vec4 acc = vec4(0.0);
+  float lambda = 0.0;
+  int step = sB > sF ? 1 : -1;
+  int i = sB > sF ? upper : upper - 1;
+  // skip a node lying exactly at sF when going down
+  if (step < 0 && i >= 0 && nodePosition(i) >= sF)
+  {
+    i -= 1;
+  }
+  for (int k = 0; k < maxPieces; ++k)
+  {
+    if (i < 0 || i >= nodeCount)
+    {
+      break;
+    }
+    float x = nodePosition(i);
+    if ((step > 0 && x >= sB) || (step < 0 && x <= sB))
+    {
+      break;
+    }
+    float next = (x - sF) / (sB - sF);
+    vec4 back = texelFetch(nodeValues, i);
+    vec4 piece = integrate(front, back, D * (next - lambda));
+    acc += (1.0 - acc.a) * piece;
+    front = back;
+    lambda = next;
+    i += step;
+  }
+  vec4 piece = integrate(front, transferFunction(sB), D * (1.0 - lambda));
+  gl_FragData[0] = acc + (1.0 - acc.a) * piece;
 #else
-  vec2 u = 1.0 - inversesqrt(1.0 + vec2(a, b));
-  float psi = textureLod(psiTexture, u * psiMap.x + psiMap.y, 0.0).r;
-  vec3 color = front.rgb * (1.0 - psi) + back.rgb * (psi - zeta);
+  gl_FragData[0] = integrate(transferFunction(sF), transferFunction(sB), D);
 #endif
-  gl_FragData[0] = vec4(color, 1.0 - zeta);
+#endif
 }

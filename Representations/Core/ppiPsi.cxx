@@ -228,6 +228,19 @@ Segment IntegrateSegment(double tauF, double tauB, double D, double cF, double c
   return { cF * OneMinusPsi(a, b) + cB * PsiMinusZeta(a, b), -std::expm1(-0.5 * (a + b)) };
 }
 
+std::vector<float> PsiSeriesCoefficients(int maxOrder)
+{
+  std::vector<float> c;
+  for (int n = 0; n <= std::min(maxOrder, kOrder); ++n)
+  {
+    for (int k = 0; k <= n; ++k)
+    {
+      c.push_back(static_cast<float>(Coefficients().Psi[n][k]));
+    }
+  }
+  return c;
+}
+
 double IndexFromDepth(PsiIndex kind, double x)
 {
   if (std::isinf(x))

@@ -39,6 +39,10 @@ struct Segment
 };
 Segment IntegrateSegment(double tauF, double tauB, double D, double cF, double cB);
 
+/// Coefficients c[n(n+1)/2 + k] of Psi = sum_{n<=maxOrder} sum_k c a^(n-k) b^k
+/// (the series used for a + b < 1), for the GPU's closed-form mode.
+std::vector<float> PsiSeriesCoefficients(int maxOrder);
+
 /// Index parameterisations of the Psi table: p in [0,1] from x = tau D in [0, inf].
 enum class PsiIndex
 {

@@ -29,7 +29,9 @@ std::array<double, 4> TransferFunction::Evaluate(double s) const
   std::array<double, 4> v;
   for (int c = 0; c < 4; ++c)
   {
-    v[c] = (1 - w) * this->Values[i - 1][c] + w * this->Values[i][c];
+    const double v0 = this->Values[i - 1][c], v1 = this->Values[i][c];
+    // written so that an infinite attenuation at one end stays infinite, never NaN
+    v[c] = w <= 0 ? v0 : (w >= 1 ? v1 : (v0 == v1 ? v0 : (1 - w) * v0 + w * v1));
   }
   return v;
 }

@@ -1,7 +1,8 @@
 // Numerical GPU test: single tetrahedra rendered into the mapper's float
 // buffer, compared pixel by pixel with the exact integral of the CPU
-// reference. Partial pre-integration must be within 1/1024 on every covered
-// pixel; the Average mode's error on the same cases is printed for the record.
+// reference. Partial pre-integration (table and Exact mode, both attenuation
+// conventions) must be within 1/1024 on every covered pixel; the Average
+// mode's error on the same cases is printed for the record.
 //
 // Float32 geometry bounds what any GPU path can reach: at a silhouette, where
 // D -> 0, the optical depth is off by about tau * L * 2^-23 (L: distance from
@@ -111,56 +112,70 @@ int TestSingleTetrahedron(int, char*[])
   vtkNew<vtkPartialPreIntegrationReference> reference;
   vtkNew<vtkFloatArray> gpu, exact;
 
-  std::printf("%-24s %8s %6s %10s %10s %10s\n", "case", "covered", "edge", "PPI max", "edge max",
-    "Average max");
-  for (const Case& c : cases)
+  std::printf("%-24s %-6s %8s %6s %10s %10s %10s %10s\n", "case", "tau", "covered", "edge",
+    "PPI max", "Exact max", "edge max", "Average");
+  int runs = 0;
+  for (int convention = 0; convention < 2; ++convention)
   {
-    auto grid = ppitest::Tetrahedron(corners, c.Scalars);
-    vtkNew<vtkVolumeProperty> property;
-    vtkNew<vtkColorTransferFunction> color;
-    color->AddRGBPoint(0, 1, 0, 0);
-    color->AddRGBPoint(1, 0, 0, 1);
-    vtkNew<vtkPiecewiseFunction> opacity;
-    opacity->AddPoint(0, c.OpacityAt0);
-    opacity->AddPoint(1, c.OpacityAt1);
-    property->SetColor(color);
-    property->SetScalarOpacity(opacity);
-    property->SetScalarOpacityUnitDistance(c.UnitDistance);
-    mapper->SetInputData(grid);
-    volume->SetProperty(property);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0, 0, 1);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetParallelProjection(c.Parallel);
-    camera->SetViewAngle(c.ViewAngle);
-    renderer->ResetCamera();
-    camera->Azimuth(35);
-    camera->Elevation(25);
-    camera->OrthogonalizeViewUp();
-    camera->Dolly(c.Dolly);
-    renderer->ResetCameraClippingRange();
-
-    mapper->SetIntegrationModeToPartialPreIntegration();
-    window->Render();
-    mapper->GetLastImage(window, gpu);
-    reference->Render(grid, property, camera, W, H, exact);
-    const Errors ppiErr = Compare(gpu, exact);
-    mapper->SetIntegrationModeToAverage();
-    window->Render();
-    mapper->GetLastImage(window, gpu);
-    const Errors avgErr = Compare(gpu, exact);
-    std::printf("%-24s %8d %6d %10.3g %10.3g %10.3g\n", c.Name, ppiErr.Covered, ppiErr.Edge,
-      ppiErr.Max, ppiErr.EdgeMax, avgErr.Max);
-    const bool ok = ppiErr.Covered > 500 && ppiErr.Max <= tolerance &&
-      ppiErr.EdgeMax <= edgeTolerance && ppiErr.Edge * 20 < ppiErr.Covered;
-    if (!ok)
+    mapper->SetAttenuationConvention(convention);
+    reference->SetAttenuationConvention(convention);
+    for (const Case& c : cases)
     {
-      std::printf("  FAILED: need > 500 covered pixels, error <= %g, silhouette-tie error <= %g\n",
-        tolerance, edgeTolerance);
-      ++failures;
+      auto grid = ppitest::Tetrahedron(corners, c.Scalars);
+      vtkNew<vtkVolumeProperty> property;
+      vtkNew<vtkColorTransferFunction> color;
+      color->AddRGBPoint(0, 1, 0, 0);
+      color->AddRGBPoint(1, 0, 0, 1);
+      vtkNew<vtkPiecewiseFunction> opacity;
+      opacity->AddPoint(0, c.OpacityAt0);
+      opacity->AddPoint(1, c.OpacityAt1);
+      property->SetColor(color);
+      property->SetScalarOpacity(opacity);
+      property->SetScalarOpacityUnitDistance(c.UnitDistance);
+      mapper->SetInputData(grid);
+      volume->SetProperty(property);
+      vtkCamera* camera = renderer->GetActiveCamera();
+      camera->SetPosition(0, 0, 1);
+      camera->SetFocalPoint(0, 0, 0);
+      camera->SetViewUp(0, 1, 0);
+      camera->SetParallelProjection(c.Parallel);
+      camera->SetViewAngle(c.ViewAngle);
+      renderer->ResetCamera();
+      camera->Azimuth(35);
+      camera->Elevation(25);
+      camera->OrthogonalizeViewUp();
+      camera->Dolly(c.Dolly);
+      renderer->ResetCameraClippingRange();
+      reference->Render(grid, property, camera, W, H, exact);
+
+      Errors err[3];
+      const int modes[3] = { vtkPartialPreIntegrationMapper::PARTIAL_PRE_INTEGRATION,
+        vtkPartialPreIntegrationMapper::EXACT, vtkPartialPreIntegrationMapper::AVERAGE };
+      for (int m = 0; m < 3; ++m)
+      {
+        mapper->SetIntegrationMode(modes[m]);
+        window->Render();
+        mapper->GetLastImage(window, gpu);
+        err[m] = Compare(gpu, exact);
+      }
+      std::printf("%-24s %-6s %8d %6d %10.3g %10.3g %10.3g %10.3g\n", c.Name,
+        convention ? "log" : "linear", err[0].Covered, err[0].Edge, err[0].Max, err[1].Max,
+        std::max(err[0].EdgeMax, err[1].EdgeMax), err[2].Max);
+      ++runs;
+      for (int m = 0; m < 2; ++m)
+      {
+        const bool ok = err[m].Covered > 500 && err[m].Max <= tolerance &&
+          err[m].EdgeMax <= edgeTolerance && err[m].Edge * 20 < err[m].Covered;
+        if (!ok)
+        {
+          std::printf("  FAILED (%s): need > 500 covered pixels, error <= %g, silhouette-tie "
+                      "error <= %g\n",
+            m == 0 ? "table" : "exact", tolerance, edgeTolerance);
+          ++failures;
+        }
+      }
     }
   }
-  std::printf("%d of %zu cases failed\n", failures, sizeof(cases) / sizeof(cases[0]));
+  std::printf("%d failures in %d cases x 2 modes\n", failures, runs);
   return failures == 0 ? 0 : 1;
 }
