@@ -119,6 +119,7 @@ public:
   std::vector<uint32_t> Tets;        // 4 point ids per drawn cell
   std::vector<float> CellScalars;    // per drawn cell, when cell data
   std::vector<float> Centroids;      // xyz per drawn cell
+  std::vector<float> Spheres;        // circumcentre xyz, squared radius per drawn cell
   std::vector<vtkIdType> CellIds;    // input cell id per drawn cell
   std::vector<uint32_t> Order;       // drawn cells, back to front
   ppi::DepthSorter Sorter;
@@ -201,6 +202,8 @@ void vtkPartialPreIntegrationMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AttenuationConvention: "
      << (this->AttenuationConvention == LINEAR ? "Linear" : "Logarithmic") << "\n";
   os << indent << "PsiTableSize: " << this->PsiTableSize << "\n";
+  os << indent << "DepthSortMode: " << (this->DepthSortMode == CENTROID ? "Centroid" : "PowerDistance")
+     << "\n";
   os << indent << "TransferFunctionSize: " << this->TransferFunctionSize << "\n";
   os << indent << "GPUMemoryBytes: " << this->GPUMemoryBytes << "\n";
   os << indent << "NumberOfCellsRendered: " << this->NumberOfCellsRendered << "\n";
@@ -326,6 +329,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     }
     I.Tets.clear();
     I.Centroids.clear();
+    I.Spheres.clear();
     I.CellIds.clear();
     vtkIdType skipped = 0;
     const vtkIdType nc = input->GetNumberOfCells();
@@ -368,6 +372,34 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
       {
         I.Centroids.push_back(static_cast<float>(
           0.25 * (q[0][j] + q[1][j] + q[2][j] + q[3][j]) - I.Center[j]));
+      }
+      // circumsphere: 2 e_k . c = |e_k|^2 (c relative to corner 0), Cramer's rule
+      {
+        double rhs[3], cc[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          rhs[k] = 0.5 * (e[k][0] * e[k][0] + e[k][1] * e[k][1] + e[k][2] * e[k][2]);
+        }
+        for (int j = 0; j < 3; ++j)
+        {
+          double m[3][3];
+          for (int k = 0; k < 3; ++k)
+          {
+            for (int l = 0; l < 3; ++l)
+            {
+              m[k][l] = l == j ? rhs[k] : e[k][l];
+            }
+          }
+          cc[j] = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                    m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) /
+            det;
+        }
+        for (int j = 0; j < 3; ++j)
+        {
+          I.Spheres.push_back(static_cast<float>(q[0][j] + cc[j] - I.Center[j]));
+        }
+        I.Spheres.push_back(static_cast<float>(cc[0] * cc[0] + cc[1] * cc[1] + cc[2] * cc[2]));
       }
       I.CellIds.push_back(c);
     }
@@ -591,7 +623,14 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     eyeMC[c] /= eyeMC[3];
   }
   const size_t ncells = I.Tets.size() / 4;
-  I.Sorter.Sort(I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
+  if (this->DepthSortMode == POWER_DISTANCE)
+  {
+    I.Sorter.SortPower(I.Spheres.data(), ncells, eyeMC, dirMC, perspective, I.Order);
+  }
+  else
+  {
+    I.Sorter.Sort(I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
+  }
   I.OrderTB.Upload(I.Order, GL_R32UI);
 
   // 6. Shader program for this set of features.

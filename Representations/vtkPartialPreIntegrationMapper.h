@@ -43,6 +43,12 @@ public:
     EXACT = 2,                   ///< linear colour and attenuation, Psi in closed form
   };
 
+  enum DepthSortModes
+  {
+    CENTROID = 0,       ///< distance of the cell centre (VTK's vtkCellCenterDepthSort)
+    POWER_DISTANCE = 1, ///< power distance of the circumsphere: exact for Delaunay meshes
+  };
+
   enum AttenuationConventions
   {
     LINEAR = 0,      ///< tau = opacity / unit distance (VTK's unstructured-grid mappers)
@@ -77,6 +83,20 @@ public:
   vtkSetMacro(SplitAtTransferFunctionNodes, bool);
   vtkGetMacro(SplitAtTransferFunctionNodes, bool);
   vtkBooleanMacro(SplitAtTransferFunctionNodes, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How cells are ordered back to front each frame (an LSD radix sort on
+   * 32-bit keys either way). POWER_DISTANCE (default) sorts by
+   * |c - eye|^2 - r^2 of each cell's circumsphere, a correct visibility order
+   * for Delaunay meshes (Edelsbrunner 1989) that also accounts for cell size;
+   * CENTROID sorts by the distance of the cell centre, as VTK does.
+   */
+  vtkSetClampMacro(DepthSortMode, int, CENTROID, POWER_DISTANCE);
+  vtkGetMacro(DepthSortMode, int);
+  void SetDepthSortModeToCentroid() { this->SetDepthSortMode(CENTROID); }
+  void SetDepthSortModeToPowerDistance() { this->SetDepthSortMode(POWER_DISTANCE); }
   ///@}
 
   ///@{
@@ -153,6 +173,7 @@ protected:
 
   int IntegrationMode = PARTIAL_PRE_INTEGRATION;
   bool SplitAtTransferFunctionNodes = true;
+  int DepthSortMode = POWER_DISTANCE;
   int AttenuationConvention = LINEAR;
   bool LastRenderSplit = false;
   bool LastRenderConstantAttenuation = false;

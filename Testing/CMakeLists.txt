@@ -11,3 +11,4 @@ endfunction ()
 ppi_add_python_test(TestPythonImport TestPythonImport.py)
 ppi_add_python_test(TestPythonImage TestPythonImage.py
   "${CMAKE_SOURCE_DIR}/Data/Baseline/TestPartialPreIntegrationImage.png" "${CMAKE_BINARY_DIR}/Testing/Temporary")
+ppi_add_python_test(TestExactWhereNeeded TestExactWhereNeeded.py)

@@ -4,6 +4,18 @@
 
 namespace ppi
 {
+namespace
+{
+uint32_t FarthestFirstKey(float depth)
+{
+  uint32_t bits;
+  std::memcpy(&bits, &depth, sizeof(bits));
+  // order-preserving map of floats to unsigned, then inverted: farthest first
+  bits = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
+  return ~bits;
+}
+}
+
 void DepthSorter::Sort(const float* centroids, size_t n, const double eye[3],
   const double direction[3], bool perspective, std::vector<uint32_t>& order)
 {
@@ -28,13 +40,41 @@ void DepthSorter::Sort(const float* centroids, size_t n, const double eye[3],
     {
       depth = c[0] * d[0] + c[1] * d[1] + c[2] * d[2];
     }
-    uint32_t bits;
-    std::memcpy(&bits, &depth, sizeof(bits));
-    // order-preserving map of floats to unsigned, then inverted: farthest first
-    bits = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
-    this->Keys[i] = ~bits;
+    this->Keys[i] = FarthestFirstKey(depth);
     order[i] = static_cast<uint32_t>(i);
   }
+  this->RadixSort(order);
+}
+
+void DepthSorter::SortPower(const float* spheres, size_t n, const double eye[3],
+  const double direction[3], bool perspective, std::vector<uint32_t>& order)
+{
+  this->Keys.resize(n);
+  this->KeysTmp.resize(n);
+  this->OrderTmp.resize(n);
+  order.resize(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const float* c = spheres + 4 * i;
+    double depth;
+    if (perspective)
+    {
+      const double x = c[0] - eye[0], y = c[1] - eye[1], z = c[2] - eye[2];
+      depth = x * x + y * y + z * z - c[3];
+    }
+    else
+    {
+      depth = c[0] * direction[0] + c[1] * direction[1] + c[2] * direction[2];
+    }
+    this->Keys[i] = FarthestFirstKey(static_cast<float>(depth));
+    order[i] = static_cast<uint32_t>(i);
+  }
+  this->RadixSort(order);
+}
+
+void DepthSorter::RadixSort(std::vector<uint32_t>& order)
+{
+  const size_t n = order.size();
   // three stable passes of 11 bits
   uint32_t* keys = this->Keys.data();
   uint32_t* keysOut = this->KeysTmp.data();

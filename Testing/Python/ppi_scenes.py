@@ -159,3 +159,63 @@ def write_png(array, path):
     writer.SetFileName(path)
     writer.SetInputData(img)
     writer.Write()
+
+
+def random_mesh(n_points=400, seed=1, scale=1.0):
+    """A random Delaunay mesh in the unit cube (points denser near one corner,
+    so cells differ in size) with a smooth field s = sin/cos mix in [0, 1]."""
+    rng = np.random.default_rng(seed)
+    p = rng.random((n_points, 3)) ** 1.5
+    corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    p = np.vstack([p, corners]) * scale
+    pts = vtk.vtkPoints()
+    for q in p:
+        pts.InsertNextPoint(*q)
+    poly = vtk.vtkPolyData()
+    poly.SetPoints(pts)
+    delaunay = vtk.vtkDelaunay3D()
+    delaunay.SetInputData(poly)
+    delaunay.Update()
+    grid = vtk.vtkUnstructuredGrid()
+    grid.DeepCopy(delaunay.GetOutput())
+    x = p / scale
+    s = 0.5 + 0.25 * np.sin(3.0 * x[:, 0] + 1.0) * np.cos(2.0 * x[:, 1]) + 0.25 * x[:, 2] ** 2
+    arr = vtk.vtkFloatArray()
+    arr.SetName("s")
+    for v in s:
+        arr.InsertNextValue(float(v))
+    grid.GetPointData().SetScalars(arr)
+    return grid
+
+
+def peak_property(center=0.5, width=0.01, peak=1.0, unit_distance=0.05):
+    """Narrow opacity peak inside cells: 0 outside [center - width, center + width]."""
+    prop = vtk.vtkVolumeProperty()
+    color = vtk.vtkColorTransferFunction()
+    color.AddRGBPoint(0.0, 0.2, 0.3, 1.0)
+    color.AddRGBPoint(center, 1.0, 0.9, 0.2)
+    color.AddRGBPoint(1.0, 1.0, 0.1, 0.1)
+    opacity = vtk.vtkPiecewiseFunction()
+    opacity.AddPoint(0.0, 0.0)
+    opacity.AddPoint(center - width, 0.0)
+    opacity.AddPoint(center, peak)
+    opacity.AddPoint(center + width, 0.0)
+    opacity.AddPoint(1.0, 0.0)
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(unit_distance)
+    return prop
+
+
+def simple_property(opacity_values=((0.0, 0.3), (1.0, 0.3)), unit_distance=0.5):
+    prop = vtk.vtkVolumeProperty()
+    color = vtk.vtkColorTransferFunction()
+    color.AddRGBPoint(0.0, 1.0, 0.2, 0.1)
+    color.AddRGBPoint(1.0, 0.1, 0.4, 1.0)
+    opacity = vtk.vtkPiecewiseFunction()
+    for x, o in opacity_values:
+        opacity.AddPoint(x, o)
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(unit_distance)
+    return prop
