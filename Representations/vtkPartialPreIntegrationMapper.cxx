@@ -625,7 +625,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   const size_t ncells = I.Tets.size() / 4;
   if (this->DepthSortMode == POWER_DISTANCE)
   {
-    I.Sorter.SortPower(I.Spheres.data(), ncells, eyeMC, dirMC, perspective, I.Order);
+    I.Sorter.SortPower(I.Spheres.data(), I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
   }
   else
   {

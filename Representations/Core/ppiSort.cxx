@@ -46,15 +46,16 @@ void DepthSorter::Sort(const float* centroids, size_t n, const double eye[3],
   this->RadixSort(order);
 }
 
-void DepthSorter::SortPower(const float* spheres, size_t n, const double eye[3],
-  const double direction[3], bool perspective, std::vector<uint32_t>& order)
+void DepthSorter::SortPower(const float* spheres, const float* centroids, size_t n,
+  const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& order)
 {
-  this->Keys.resize(n);
-  this->KeysTmp.resize(n);
-  this->OrderTmp.resize(n);
-  order.resize(n);
-  for (size_t i = 0; i < n; ++i)
+  // centroid order first: the stable radix sort keeps it among equal power
+  // distances (cospherical cells, e.g. a tetrahedralized hexahedron)
+  this->Sort(centroids, n, eye, direction, perspective, order);
+  this->OrderTmp2.assign(order.begin(), order.end());
+  for (size_t j = 0; j < n; ++j)
   {
+    const uint32_t i = this->OrderTmp2[j];
     const float* c = spheres + 4 * i;
     double depth;
     if (perspective)
@@ -66,8 +67,7 @@ void DepthSorter::SortPower(const float* spheres, size_t n, const double eye[3],
     {
       depth = c[0] * direction[0] + c[1] * direction[1] + c[2] * direction[2];
     }
-    this->Keys[i] = FarthestFirstKey(static_cast<float>(depth));
-    order[i] = static_cast<uint32_t>(i);
+    this->Keys[j] = FarthestFirstKey(static_cast<float>(depth));
   }
   this->RadixSort(order);
 }

@@ -29,14 +29,15 @@ public:
    * squared radius per cell; depth = |c - eye|^2 - r^2 (perspective) or
    * dot(c, direction) (parallel). For a Delaunay mesh this order is a correct
    * visibility order (Edelsbrunner 1989); for other meshes it is a heuristic
-   * that, unlike the centroid, accounts for cell size.
+   * that, unlike the centroid, accounts for cell size. Ties (cospherical
+   * cells) keep the centroid order.
    */
-  void SortPower(const float* spheres, size_t n, const double eye[3], const double direction[3],
-    bool perspective, std::vector<uint32_t>& order);
+  void SortPower(const float* spheres, const float* centroids, size_t n, const double eye[3],
+    const double direction[3], bool perspective, std::vector<uint32_t>& order);
 
 private:
   void RadixSort(std::vector<uint32_t>& order);
-  std::vector<uint32_t> Keys, KeysTmp, OrderTmp;
+  std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;
 };
 }
 
