@@ -8,7 +8,7 @@ CMAKE_ARGS ?=
 XVFB       := xvfb-run -a -s "-screen 0 1280x1024x24"
 APT_PACKAGES := paraview paraview-dev python3-paraview mpi-default-dev libutfcpp-dev \
   libglew-dev liblz4-dev libdouble-conversion-dev libtiff-dev libglm-dev libosmesa6-dev \
-  libegl-dev libgl1-mesa-dri xvfb xauth cmake ninja-build g++ python3-numpy
+  libegl-dev libgl1-mesa-dri xvfb xauth cmake ninja-build g++ python3-numpy python3-matplotlib
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: all deps build test demo bench bench-quick clean

@@ -12,3 +12,7 @@ ppi_add_python_test(TestPythonImport TestPythonImport.py)
 ppi_add_python_test(TestPythonImage TestPythonImage.py
   "${CMAKE_SOURCE_DIR}/Data/Baseline/TestPartialPreIntegrationImage.png" "${CMAKE_BINARY_DIR}/Testing/Temporary")
 ppi_add_python_test(TestExactWhereNeeded TestExactWhereNeeded.py)
+# make bench-quick: the facts that must always hold (never timings)
+add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/bench.py"
+  --quick --no-scaling --frames 1 --out "${CMAKE_BINARY_DIR}/bench-quick")
+set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABELS "render;python;bench")

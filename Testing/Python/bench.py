@@ -1,0 +1,426 @@
+"""The speed/accuracy benchmark (make bench, make bench-quick).
+
+Every renderer sees the same grid, camera, window, transfer function and unit
+distance, black background, no multisampling, in one run; errors are measured
+against the exact CPU reference (vtkPartialPreIntegrationReference). Writes
+OUT/results.json (schema in README.md), OUT/results.md, OUT/trade.png (error
+against frame time) and OUT/<scene>.png (exact | ours | VTK's | difference).
+
+--quick runs only the built-in scenes at small sizes and exits non-zero if a
+fact that must always hold fails (never a timing):
+  * partial pre-integration's error is below the Average mode's on the
+    extreme scenes;
+  * partial pre-integration is within 1/255 of exact on every built-in scene
+    with a Psi table of at least 512.
+"""
+import argparse
+import json
+import os
+import platform
+import re
+import sys
+import time
+
+import numpy as np
+import vtk
+
+import ppi_scenes as S
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEFAULT_DATA = os.environ.get("PPI_DATA_DIR", os.path.join(HERE, "..", "..", "..", "shared", "data"))
+
+
+# ---------------------------------------------------------------- scenes
+def tf_property(color_nodes, opacity_nodes, unit_distance):
+    prop = vtk.vtkVolumeProperty()
+    c = vtk.vtkColorTransferFunction()
+    for n in color_nodes:
+        c.AddRGBPoint(*n)
+    o = vtk.vtkPiecewiseFunction()
+    for n in opacity_nodes:
+        o.AddPoint(*n)
+    prop.SetColor(c)
+    prop.SetScalarOpacity(o)
+    prop.SetScalarOpacityUnitDistance(unit_distance)
+    prop.ShadeOff()
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+def single_tet(scalars):
+    pts = vtk.vtkPoints()
+    for p in [(0, 0, 0), (1, 0.1, 0), (0.2, 1, 0.1), (0.3, 0.3, 1)]:
+        pts.InsertNextPoint(p)
+    g = vtk.vtkUnstructuredGrid()
+    g.SetPoints(pts)
+    g.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, 3])
+    a = vtk.vtkFloatArray()
+    a.SetName("s")
+    for s in scalars:
+        a.InsertNextValue(s)
+    g.GetPointData().SetScalars(a)
+    return g
+
+
+def tetrahedralize(data):
+    tf = vtk.vtkDataSetTriangleFilter()
+    tf.SetInputData(data)
+    tf.TetrahedraOnlyOn()
+    tf.Update()
+    g = vtk.vtkUnstructuredGrid()
+    g.DeepCopy(tf.GetOutput())
+    return g
+
+
+def plot3d(data, xyz, q):
+    r = vtk.vtkMultiBlockPLOT3DReader()
+    r.SetXYZFileName(os.path.join(data, xyz))
+    r.SetQFileName(os.path.join(data, q))
+    r.BinaryFileOn()
+    r.MultiGridOff()
+    r.SetScalarFunctionNumber(100)
+    r.Update()
+    return tetrahedralize(r.GetOutput().GetBlock(0))
+
+
+def spx(data):
+    text = open(os.path.join(data, "spx.inp")).read()
+    fixed = os.path.join(os.environ.get("TMPDIR", "/tmp"), "ppi_spx_fixed.inp")
+    open(fixed, "w").write(text.replace("\n1 1 \ndensity,\n", "\n1 1\ndensity, none\n"))
+    r = vtk.vtkAVSucdReader()
+    r.SetFileName(fixed)
+    r.Update()
+    g = vtk.vtkUnstructuredGrid()
+    g.DeepCopy(r.GetOutput())
+    g.GetPointData().SetActiveScalars("density")
+    return g
+
+
+def disk(data):
+    r = vtk.vtkExodusIIReader()
+    r.SetFileName(os.path.join(data, "disk_out_ref.ex2"))
+    r.UpdateInformation()
+    r.SetAllArrayStatus(vtk.vtkExodusIIReader.NODAL, 1)
+    r.Update()
+    g = tetrahedralize(r.GetOutput().GetBlock(0).GetBlock(0))
+    g.GetPointData().SetActiveScalars("Temp")
+    return g
+
+
+COOL_WARM = lambda lo, hi: [(lo, 0.23, 0.30, 0.75), (0.5 * (lo + hi), 0.87, 0.87, 0.87), (hi, 0.71, 0.02, 0.15)]
+
+
+def scenes(data, quick):
+    """name -> (builder, property builder, view (azimuth, elevation, dolly), size, extreme?)"""
+    out = []
+    red_blue = [(0, 1, 0, 0), (1, 0, 0, 1)]
+    out.append(("tet_extreme", lambda: single_tet([0, 1, 0.5, 0.2]),
+                lambda: tf_property(red_blue, [(0, 0.2), (1, 1.0)], 1e-3), (35, 25, 1.0), 128, True))
+    out.append(("tet_thin", lambda: single_tet([0, 1, 0.5, 0.2]),
+                lambda: tf_property(red_blue, [(0, 0.2), (1, 1.0)], 1e3), (35, 25, 1.0), 128, True))
+    n = 1500 if quick else 2000
+    mesh = {}
+
+    def delaunay():
+        if "g" not in mesh:
+            mesh["g"] = S.random_mesh(n_points=n, seed=7)
+        return mesh["g"]
+    out.append(("delaunay", delaunay,
+                lambda: tf_property([(0, 0.1, 0.2, 0.9), (0.5, 0.9, 0.9, 0.3), (1, 0.9, 0.1, 0.1)],
+                                    [(0, 0.0), (1, 0.8)], 0.1), (30, 20, 1.1), 160 if quick else 400, False))
+    out.append(("delaunay_peak", delaunay,
+                lambda: S.peak_property(center=0.55, width=0.01, unit_distance=0.05), (30, 20, 1.1),
+                160 if quick else 400, False))
+    if quick:
+        return out
+    if not os.path.isdir(data):
+        print("no data directory %s: real datasets skipped" % data)
+        return out
+    out.append(("bluntfin", lambda: plot3d(data, "bluntfinxyz.bin", "bluntfinq.bin"),
+                lambda: tf_property(COOL_WARM(0.19, 4.98),
+                                    [(0.2, 0), (0.87, 0.01), (1.3, 0.15), (2.6, 0.6), (5.0, 1.0)], 0.61),
+                (40, 25, 1.2), 512, False))
+    out.append(("combustor", lambda: plot3d(data, "combxyz.bin", "combq.bin"),
+                lambda: tf_property(COOL_WARM(0.198, 0.711), [(0.2, 0), (0.28, 0.02), (0.40, 0.2), (0.71, 0.9)], 1.59),
+                (30, 20, 1.2), 512, False))
+    out.append(("spx", lambda: spx(data),
+                lambda: tf_property(COOL_WARM(0.2, 1.0), [(0.2, 0.01), (0.44, 0.1), (1.0, 0.8)], 1.31),
+                (30, 20, 1.2), 512, False))
+    out.append(("disk_out_ref", lambda: disk(data),
+                lambda: tf_property(COOL_WARM(293.15, 913.15), [(293, 0), (355, 0.05), (913, 0.8)], 2.59),
+                (30, 20, 1.2), 512, False))
+    return out
+
+
+# ---------------------------------------------------------------- renderers
+def ours(mode, table=512, split=True, sort=1):
+    def make():
+        m = S.vtkPartialPreIntegrationMapper()
+        m.SetIntegrationMode(mode)
+        m.SetPsiTableSize(table)
+        m.SetSplitAtTransferFunctionNodes(split)
+        m.SetDepthSortMode(sort)
+        return m
+    return make
+
+
+def vtk_pt():
+    return vtk.vtkOpenGLProjectedTetrahedraMapper()
+
+
+def vtk_raycast(integrator):
+    def make():
+        m = vtk.vtkUnstructuredGridVolumeRayCastMapper()
+        m.SetRayIntegrator(integrator())
+        return m
+    return make
+
+
+def renderer_list(quick):
+    r = [("ours partial pre-integration", {"mode": "partial", "table": 512}, ours(1)),
+         ("ours exact", {"mode": "exact"}, ours(2)),
+         ("ours average", {"mode": "average"}, ours(0)),
+         ("ours partial, no split", {"mode": "partial", "split": False}, ours(1, split=False)),
+         ("ours partial, centroid sort", {"mode": "partial", "sort": "centroid"}, ours(1, sort=0))]
+    for n in (64, 128, 256, 1024):
+        r.append(("ours partial table %d" % n, {"mode": "partial", "table": n}, ours(1, table=n)))
+    r.append(("VTK projected tetrahedra", {}, vtk_pt))
+    if not quick:
+        r.append(("VTK ray cast + partial pre-integration", {}, vtk_raycast(vtk.vtkUnstructuredGridPartialPreIntegration)))
+        r.append(("VTK ray cast + linear integrator", {}, vtk_raycast(vtk.vtkUnstructuredGridLinearRayIntegrator)))
+        r.append(("VTK ZSweep", {}, vtk.vtkUnstructuredGridVolumeZSweepMapper))
+        r.append(("ParaView Resample To Image (128^3)", {}, "resample"))
+    return r
+
+
+def resample_mapper(grid):
+    """ParaView's "Resample To Image": resample to a 128^3 image, GPU ray cast it."""
+    resample = vtk.vtkResampleToImage()
+    resample.SetInputDataObject(grid)
+    resample.SetSamplingDimensions(128, 128, 128)
+    mapper = vtk.vtkOpenGLGPUVolumeRayCastMapper()
+    mapper.SetInputConnection(resample.GetOutputPort())
+    mapper._keep = resample
+    return mapper
+
+
+def use_mapper(sc, mapper, grid):
+    """Swap the scene's mapper (one window per scene: X servers limit connections)."""
+    old = sc.mapper
+    if mapper.GetInputAlgorithm() is None and mapper.GetNumberOfInputConnections(0) == 0:
+        mapper.SetInputData(grid)
+    sc.volume.SetMapper(mapper)
+    sc.mapper = mapper
+    if old is not None and old is not mapper:
+        old.ReleaseGraphicsResources(sc.window)
+
+
+def gl_renderer_string():
+    w = vtk.vtkRenderWindow()
+    w.OffScreenRenderingOn()
+    w.SetSize(8, 8)
+    w.Render()
+    m = re.search(r"OpenGL renderer string:\s*(.*)", w.ReportCapabilities())
+    return m.group(1).strip() if m else "unknown"
+
+
+# ---------------------------------------------------------------- measurement
+def measure_scene(name, grid, prop, view, size, renderers, frames, outdir):
+    w = h = size
+    print("\n== %s: %d tetrahedra, %dx%d" % (name, grid.GetNumberOfCells(), w, h), flush=True)
+    base = S.Scene(grid, prop, S.vtkPartialPreIntegrationMapper(), size=(w, h))
+    base.default_view(*view)
+    t = time.perf_counter()
+    exact = base.exact()
+    exact_s = time.perf_counter() - t
+    view_camera = vtk.vtkCamera()
+    view_camera.DeepCopy(base.camera)
+    print("   exact reference: %.2f s" % exact_s, flush=True)
+    rows = []
+    images = {"exact": exact[..., :3]}
+    for rname, options, make in renderers:
+        heavy = "ZSweep" in rname or "ray cast" in rname
+        if heavy and grid.GetNumberOfCells() * w * h > 2.0e5 * 512 * 512:
+            print("   %-40s skipped (too slow here)" % rname, flush=True)
+            continue
+        sc = base
+        use_mapper(sc, resample_mapper(grid) if make == "resample" else make(), grid)
+        sc.camera.DeepCopy(view_camera)
+        first, median = sc.render_timed(frames if not heavy else 2)
+        sc.camera.DeepCopy(view_camera)
+        sc.window.Render()
+        rgb, _ = sc.rgb()
+        err = S.errors(S.window_rgba(rgb), exact[..., :3])
+        row = {"renderer": rname, "options": options, "first_frame_s": first, "median_frame_s": median,
+               "frames": frames if not heavy else 2, "error_8bit_rgb": err}
+        if rname.startswith("ours"):
+            row["error_float_rgba"] = S.errors(sc.float_image(), exact)
+            row["gpu_bytes"] = int(sc.mapper.GetGPUMemoryBytes())
+            row["split_used"] = bool(sc.mapper.GetLastRenderSplit())
+        rows.append(row)
+        images[rname] = rgb.astype(np.float64) / 255.0
+        print("   %-40s first %7.3f s  median %7.3f s  max %.4f  rms %.5f  >1/255 %5.1f%%%s" % (
+            rname, first, median, err["max"], err["rms"], 100 * err["over_1_255"],
+            ("  float max %.5f" % row["error_float_rgba"]["max"]) if "error_float_rgba" in row else ""),
+            flush=True)
+    # exact | ours | VTK's PT | |ours - exact| x 10
+    panels = [images["exact"], images.get("ours partial pre-integration", images["exact"]),
+              images.get("VTK projected tetrahedra", images["exact"])]
+    diff = np.clip(10 * np.abs(panels[1] - panels[0]), 0, 1)
+    strip = np.concatenate(panels + [diff], axis=1)
+    S.write_png(strip, os.path.join(outdir, "%s.png" % name))
+    return {"name": name, "tets": grid.GetNumberOfCells(), "size": [w, h], "exact_seconds": exact_s,
+            "renderers": rows}
+
+
+def scaling(frames, quick):
+    """Frame time against the number of tetrahedra (wavelet refined) and against image size."""
+    out = {"tets": [], "image": []}
+    sizes = [13, 26] if quick else [13, 26, 41, 56, 70]
+    prop = S.wavelet_property(unit_distance=1.0)
+    for n in sizes:
+        grid = S.wavelet(n)
+        # scale the transfer function's unit distance with the cell size so images stay alike
+        prop.SetScalarOpacityUnitDistance(20.0 / (n - 1))
+        sc = S.Scene(grid, prop, ours(1)(), size=(1024, 768) if not quick else (256, 192))
+        sc.volume.SetScale(20.0 / (n - 1))  # the same box at every resolution
+        for rname, make in [("ours partial pre-integration", ours(1)), ("ours average", ours(0)),
+                            ("VTK projected tetrahedra", vtk_pt)]:
+            use_mapper(sc, make(), grid)
+            sc.default_view()
+            first, median = sc.render_timed(frames)
+            row = {"renderer": rname, "tets": grid.GetNumberOfCells(), "first_frame_s": first,
+                   "median_frame_s": median, "tets_per_second": grid.GetNumberOfCells() / median}
+            if rname.startswith("ours"):
+                row["gpu_bytes"] = int(sc.mapper.GetGPUMemoryBytes())
+            out["tets"].append(row)
+            print("   scaling %8d tets %-30s median %.3f s (%.2e tets/s)" % (
+                row["tets"], rname, median, row["tets_per_second"]), flush=True)
+        use_mapper(sc, ours(0)(), grid)
+        del sc
+    grid = S.wavelet(26)
+    prop.SetScalarOpacityUnitDistance(20.0 / 25)
+    sc = S.Scene(grid, prop, ours(1)(), size=(256, 256))
+    sc.volume.SetScale(20.0 / 25)
+    for side in ([128, 256] if quick else [256, 512, 1024]):
+        sc.window.SetSize(side, side)
+        for rname, make in [("ours partial pre-integration", ours(1)), ("VTK projected tetrahedra", vtk_pt)]:
+            use_mapper(sc, make(), grid)
+            sc.default_view()
+            first, median = sc.render_timed(frames)
+            out["image"].append({"renderer": rname, "size": [side, side], "tets": grid.GetNumberOfCells(),
+                                 "median_frame_s": median})
+            print("   scaling %4d^2 %-30s median %.3f s" % (side, rname, median), flush=True)
+    return out
+
+
+def trade_plot(results, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(9, 6))
+    markers = {}
+    for scene in results["scenes"]:
+        for r in scene["renderers"]:
+            name = r["renderer"]
+            if name not in markers:
+                markers[name] = "o^sv<>pPXD*hH+x"[len(markers) % 15]
+            ax.scatter(r["median_frame_s"], max(r["error_8bit_rgb"]["rms"], 1e-6), marker=markers[name],
+                       label=name if name not in ax.get_legend_handles_labels()[1] else None)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("median frame time (s)")
+    ax.set_ylabel("RMS error against the exact integral (8-bit RGB)")
+    ax.set_title("Speed/accuracy trade, every scene (%s)" % results["machine"]["gl_renderer"])
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+
+
+def markdown(results):
+    lines = ["# Benchmark results", "",
+             "Machine: %s, %s; date %s. Frame times: median of %d frames after a first frame." % (
+                 results["machine"]["cpu"], results["machine"]["gl_renderer"], results["date"], results["frames"]),
+             "Errors against the exact CPU integral, RGB of the 8-bit window image over black (0..1).", ""]
+    for scene in results["scenes"]:
+        lines += ["## %s (%d tetrahedra, %dx%d; exact reference %.1f s)" % (
+            scene["name"], scene["tets"], scene["size"][0], scene["size"][1], scene["exact_seconds"]), "",
+            "| renderer | first (s) | median (s) | max error | RMS error | > 1/255 | our float max | GPU MiB |",
+            "|---|---|---|---|---|---|---|---|"]
+        for r in scene["renderers"]:
+            e = r["error_8bit_rgb"]
+            fl = "%.5f" % r["error_float_rgba"]["max"] if "error_float_rgba" in r else "-"
+            mem = "%.1f" % (r["gpu_bytes"] / 2 ** 20) if "gpu_bytes" in r else "-"
+            lines.append("| %s | %.3f | %.3f | %.4f | %.5f | %.1f%% | %s | %s |" % (
+                r["renderer"], r["first_frame_s"], r["median_frame_s"], e["max"], e["rms"],
+                100 * e["over_1_255"], fl, mem))
+        lines.append("")
+    if results.get("scaling"):
+        lines += ["## Frame time against the number of tetrahedra (wavelet, 1024x768)", "",
+                  "| tetrahedra | renderer | median (s) | tetrahedra/s | ratio to VTK PT |", "|---|---|---|---|---|"]
+        vtk_t = {r["tets"]: r["median_frame_s"] for r in results["scaling"]["tets"] if r["renderer"] == "VTK projected tetrahedra"}
+        for r in results["scaling"]["tets"]:
+            lines.append("| %d | %s | %.3f | %.3g | %.2f |" % (r["tets"], r["renderer"], r["median_frame_s"],
+                                                             r["tets_per_second"], r["median_frame_s"] / vtk_t[r["tets"]]))
+        lines += ["", "## Frame time against image size (wavelet, 94k tetrahedra)", "",
+                  "| size | renderer | median (s) |", "|---|---|---|"]
+        for r in results["scaling"]["image"]:
+            lines.append("| %dx%d | %s | %.3f |" % (r["size"][0], r["size"][1], r["renderer"], r["median_frame_s"]))
+    return "\n".join(lines) + "\n"
+
+
+def quick_facts(results):
+    failures = []
+    for scene in results["scenes"]:
+        by = {r["renderer"]: r for r in scene["renderers"]}
+        ppi = by["ours partial pre-integration"]["error_float_rgba"]["max"]
+        avg = by["ours average"]["error_float_rgba"]["max"]
+        if scene.get("extreme") and not ppi < avg:
+            failures.append("%s: partial pre-integration error %.3g not below Average's %.3g" % (scene["name"], ppi, avg))
+        for r in scene["renderers"]:
+            t = r["options"].get("table", 512 if r["options"].get("mode") == "partial" else None)
+            if r["renderer"].startswith("ours") and r["options"].get("mode") == "partial" and t and t >= 512 \
+                    and r["options"].get("split", True) and r["options"].get("sort") != "centroid":
+                if r["error_float_rgba"]["max"] > 1 / 255.0:
+                    failures.append("%s: %s error %.4f > 1/255" % (scene["name"], r["renderer"], r["error_float_rgba"]["max"]))
+    return failures
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default="build/bench")
+    ap.add_argument("--data", default=DEFAULT_DATA)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--frames", type=int, default=5)
+    ap.add_argument("--no-scaling", action="store_true")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    results = {"date": time.strftime("%Y-%m-%d %H:%M"), "frames": args.frames, "quick": args.quick,
+               "machine": {"cpu": "%s, %d cores" % (platform.processor() or platform.machine(), os.cpu_count()),
+                           "gl_renderer": gl_renderer_string(), "vtk": vtk.vtkVersion.GetVTKVersion()},
+               "scenes": []}
+    renderers = renderer_list(args.quick)
+    for name, build, make_prop, view, size, extreme in scenes(args.data, args.quick):
+        grid, prop = build(), make_prop()
+        res = measure_scene(name, grid, prop, view, size, renderers, args.frames, args.out)
+        res["extreme"] = extreme
+        results["scenes"].append(res)
+    if not args.no_scaling:
+        results["scaling"] = scaling(args.frames, args.quick)
+    with open(os.path.join(args.out, "results.json"), "w") as f:
+        json.dump(results, f, indent=1)
+    with open(os.path.join(args.out, "results.md"), "w") as f:
+        f.write(markdown(results))
+    trade_plot(results, os.path.join(args.out, "trade.png"))
+    print("\nwrote %s/results.json, results.md, trade.png and one PNG per scene" % args.out)
+    if args.quick:
+        failures = quick_facts(results)
+        for f in failures:
+            print("FAIL " + f)
+        print("bench-quick facts: %d passed, %d failed" % (0 if failures else 1, len(failures)))
+        return 1 if failures else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
