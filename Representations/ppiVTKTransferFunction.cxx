@@ -37,7 +37,7 @@ bool HasShapedSegments(vtkColorTransferFunction* ctf, vtkPiecewiseFunction* pwf)
 }
 
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
-  Attenuation convention, TransferFunction& tf, std::string& error)
+  Attenuation convention, int shapedSamples, TransferFunction& tf, std::string& error)
 {
   tf.Nodes.clear();
   tf.Values.clear();
@@ -96,9 +96,10 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
   if (HasShapedSegments(ctf, pwf) || (gtf && HasShapedSegments(nullptr, gtf)))
   {
     const double lo = *xs.begin(), hi = *xs.rbegin();
-    for (int i = 0; i <= 4096; ++i)
+    const int n = std::max(1, shapedSamples);
+    for (int i = 0; i <= n; ++i)
     {
-      xs.insert(lo + (hi - lo) * i / 4096.0);
+      xs.insert(lo + (hi - lo) * i / static_cast<double>(n));
     }
   }
   if (convention == Attenuation::Logarithmic && xs.size() > 1)

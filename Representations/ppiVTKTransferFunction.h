@@ -32,11 +32,11 @@ constexpr int LogarithmicSubdivisions = 32;
  * piecewise linear on LogarithmicSubdivisions sub-nodes per interval (the
  * function both the GPU and the reference integrate). Nodes are the union of the colour
  * and opacity nodes; a function with non-default midpoint/sharpness is sampled
- * at 4096 nodes instead. dataRange extends the domain when clamping is off.
+ * at shapedSamples + 1 nodes instead. dataRange extends the domain when clamping is off.
  * Returns false with a message for an invalid property (unit distance <= 0).
  */
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
-  Attenuation convention, TransferFunction& tf, std::string& error);
+  Attenuation convention, int shapedSamples, TransferFunction& tf, std::string& error);
 }
 
 #endif

@@ -21,6 +21,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkPoints.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -144,8 +145,10 @@ public:
   bool Valid = false;
 
   TextureBuffer PointTB, TetTB, OrderTB, CellScalarTB, NodePositionTB, NodeValueTB;
-  vtkNew<vtkTextureObject> TransferFunctionTexture;
   vtkNew<vtkTextureObject> PsiTexture;
+  vtkNew<vtkTextureObject> DepthTexture; // opaque geometry's depth, this viewport
+  int DepthSize[2] = { 0, 0 };
+  bool WarnedMultisample = false;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   int FramebufferSize[2] = { 0, 0 };
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
@@ -164,8 +167,9 @@ public:
       this->NodePositionTB.Release();
       this->NodeValueTB.Release();
     }
-    this->TransferFunctionTexture->ReleaseGraphicsResources(win);
     this->PsiTexture->ReleaseGraphicsResources(win);
+    this->DepthTexture->ReleaseGraphicsResources(win);
+    this->DepthSize[0] = this->DepthSize[1] = 0;
     this->Framebuffer->ReleaseGraphicsResources(win);
     this->VAO->ReleaseGraphicsResources();
     this->Composite.reset();
@@ -464,7 +468,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     const ppi::Attenuation convention = this->AttenuationConvention == LINEAR
       ? ppi::Attenuation::Linear
       : ppi::Attenuation::Logarithmic;
-    if (!ppi::TransferFunctionFromProperty(property, I.ScalarRange, convention, I.TF, error))
+    if (!ppi::TransferFunctionFromProperty(
+          property, I.ScalarRange, convention, this->TransferFunctionSize, I.TF, error))
     {
       vtkErrorMacro("Invalid volume property: " << error);
       I.Property = nullptr;
@@ -519,33 +524,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   }
   if (tfChanged)
   {
-    // sampled texture (used when segments are not split) ...
-    const int n = this->TransferFunctionSize;
-    double lo = I.TF.Nodes.front(), hi = I.TF.Nodes.back();
-    if (!(hi > lo))
-    {
-      hi = lo + 1.0;
-    }
-    std::vector<float> texels(4 * static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i)
-    {
-      const std::array<double, 4> v = I.TF.Evaluate(lo + (hi - lo) * i / (n - 1.0));
-      for (int c = 0; c < 4; ++c)
-      {
-        texels[4 * i + c] = static_cast<float>(std::min(v[c], 1e30));
-      }
-    }
-    vtkTextureObject* tex = I.TransferFunctionTexture;
-    tex->SetContext(win);
-    tex->SetInternalFormat(GL_RGBA32F);
-    tex->SetFormat(GL_RGBA);
-    tex->SetDataType(GL_FLOAT);
-    tex->SetWrapS(vtkTextureObject::ClampToEdge);
-    tex->SetWrapT(vtkTextureObject::ClampToEdge);
-    tex->SetMinificationFilter(vtkTextureObject::Linear);
-    tex->SetMagnificationFilter(vtkTextureObject::Linear);
-    tex->Create2DFromRaw(n, 1, 4, VTK_FLOAT, texels.data());
-    // ... and the nodes themselves (used when they are)
+    // the nodes: the geometry shader evaluates the function exactly from them
+    const double lo = I.TF.Nodes.front(), hi = I.TF.Nodes.back();
     std::vector<float> positions(I.TF.Nodes.begin(), I.TF.Nodes.end());
     std::vector<float> values;
     for (const auto& v : I.TF.Values)
@@ -559,7 +539,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     I.NodeValueTB.Upload(values, GL_RGBA32F);
     I.TransferFunctionDomain[0] = lo;
     I.TransferFunctionDomain[1] = hi;
-    I.TransferFunctionSamples = n;
+    I.TransferFunctionSamples = this->TransferFunctionSize;
     I.TransferFunctionTime = tfTime;
     I.Property = property;
     I.Convention = this->AttenuationConvention;
@@ -634,6 +614,32 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   I.OrderTB.Upload(I.Order, GL_R32UI);
 
   // 6. Shader program for this set of features.
+  // Opaque geometry in this renderer: segments stop at its depth.
+  bool opaque = false;
+  {
+    vtkPropCollection* props = renderer->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      if (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry())
+      {
+        opaque = true;
+      }
+    }
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
+    if (opaque && samples > 0)
+    {
+      if (!I.WarnedMultisample)
+      {
+        vtkWarningMacro("Opaque geometry is not cut into the volume in a multisampled window; "
+                        "use SetMultiSamples(0)");
+        I.WarnedMultisample = true;
+      }
+      opaque = false;
+    }
+  }
   const bool split = this->SplitAtTransferFunctionNodes && I.NeedsSplit &&
     this->IntegrationMode != AVERAGE && !I.CellData;
   const bool constantTau = I.ConstantTau && this->IntegrationMode != AVERAGE;
@@ -655,9 +661,14 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   {
     defines << "#define PPI_CONSTANT_TAU\n";
   }
+  if (opaque)
+  {
+    defines << "#define PPI_OPAQUE_DEPTH\n";
+  }
   this->LastRenderSplit = split;
   this->LastRenderConstantAttenuation = constantTau;
   this->LastRenderCellScalars = I.CellData;
+  this->LastRenderOpaqueDepth = opaque;
   if (!I.Program || I.ProgramKey != defines.str())
   {
     std::string vs = ppiTetraVS, gs = ppiTetraGS, fs = ppiTetraFS;
@@ -681,6 +692,30 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
 
   // 7. Float framebuffer of the renderer's size.
   vtkOpenGLState* ostate = win->GetState();
+  if (opaque)
+  {
+    // the depth the opaque passes left in the framebuffer we are drawing into
+    vtkTextureObject* depth = I.DepthTexture;
+    if (I.DepthSize[0] != width || I.DepthSize[1] != height)
+    {
+      depth->SetContext(win);
+      depth->SetWrapS(vtkTextureObject::ClampToEdge);
+      depth->SetWrapT(vtkTextureObject::ClampToEdge);
+      depth->SetMinificationFilter(vtkTextureObject::Nearest);
+      depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+      depth->AllocateDepth(width, height, vtkTextureObject::Float32);
+      I.DepthSize[0] = width;
+      I.DepthSize[1] = height;
+    }
+    GLint drawFramebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
+    ostate->PushReadFramebufferBinding();
+    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer);
+    depth->Activate();
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, originX, originY, width, height);
+    depth->Deactivate();
+    ostate->PopReadFramebufferBinding();
+  }
   I.Framebuffer->SetContext(win);
   ostate->PushFramebufferBindings();
   if (I.FramebufferSize[0] != width || I.FramebufferSize[1] != height)
@@ -728,24 +763,14 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     const float nearf[4] = { static_cast<float>(nearPlane[0]), static_cast<float>(nearPlane[1]),
       static_cast<float>(nearPlane[2]), static_cast<float>(nearPlane[3]) };
     prog->SetUniform4f("nearPlaneVC", nearf);
-    const double lo = I.TransferFunctionDomain[0], hi = I.TransferFunctionDomain[1];
-    const int n = I.TransferFunctionSamples;
-    const float tfScale = static_cast<float>((n - 1.0) / (n * (hi - lo)));
-    const float tfMap[2] = { tfScale, static_cast<float>(0.5 / n - lo * (n - 1.0) / (n * (hi - lo))) };
-    prog->SetUniform2f("transferFunctionMap", tfMap);
+    I.NodePositionTB.Activate(win);
+    prog->SetUniformi("nodePositions", I.NodePositionTB.Unit);
+    I.NodeValueTB.Activate(win);
+    prog->SetUniformi("nodeValues", I.NodeValueTB.Unit);
+    prog->SetUniformi("nodeCount", static_cast<int>(I.TF.Nodes.size()));
     if (split)
     {
-      I.NodePositionTB.Activate(win);
-      prog->SetUniformi("nodePositions", I.NodePositionTB.Unit);
-      I.NodeValueTB.Activate(win);
-      prog->SetUniformi("nodeValues", I.NodeValueTB.Unit);
-      prog->SetUniformi("nodeCount", static_cast<int>(I.TF.Nodes.size()));
       prog->SetUniformi("maxPieces", 1024);
-    }
-    else
-    {
-      I.TransferFunctionTexture->Activate();
-      prog->SetUniformi("transferFunctionTexture", I.TransferFunctionTexture->GetTextureUnit());
     }
     if (this->IntegrationMode == EXACT)
     {
@@ -759,6 +784,17 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
       prog->SetUniform2f("psiMap", psiMap);
       I.PsiTexture->Activate();
       prog->SetUniformi("psiTexture", I.PsiTexture->GetTextureUnit());
+    }
+    if (opaque)
+    {
+      I.DepthTexture->Activate();
+      prog->SetUniformi("opaqueDepthTexture", I.DepthTexture->GetTextureUnit());
+      const float scale[2] = { 2.0f / width, 2.0f / height };
+      prog->SetUniform2f("viewportScale", scale);
+      vtkNew<vtkMatrix4x4> dcvc;
+      vtkMatrix4x4::Invert(vcdc, dcvc);
+      ToGL(dcvc, m);
+      prog->SetUniformMatrix4x4("DCVCMatrix", m);
     }
     I.PointTB.Activate(win);
     prog->SetUniformi("pointTexture", I.PointTB.Unit);
@@ -784,14 +820,11 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     {
       I.PsiTexture->Deactivate();
     }
-    if (split)
+    I.NodeValueTB.Deactivate(win);
+    I.NodePositionTB.Deactivate(win);
+    if (opaque)
     {
-      I.NodeValueTB.Deactivate(win);
-      I.NodePositionTB.Deactivate(win);
-    }
-    else
-    {
-      I.TransferFunctionTexture->Deactivate();
+      I.DepthTexture->Deactivate();
     }
   }
   ostate->PopFramebufferBindings();
@@ -827,7 +860,6 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   this->NumberOfCellsRendered = static_cast<vtkIdType>(ncells);
   this->GPUMemoryBytes = static_cast<vtkIdType>(I.PointTB.Bytes + I.TetTB.Bytes +
     I.OrderTB.Bytes + (I.CellData ? I.CellScalarTB.Bytes : 0) +
-    16 * static_cast<size_t>(I.TransferFunctionSamples) +
     4 * static_cast<size_t>(I.PsiTextureSize) * I.PsiTextureSize +
     16 * static_cast<size_t>(width) * height);
   vtkOpenGLCheckErrorMacro("failed after Render");

@@ -124,8 +124,10 @@ public:
 
   ///@{
   /**
-   * Number of samples of the transfer-function texture (float RGBA). Between
-   * 1024 and 65536; default 4096.
+   * The transfer function reaches the GPU as its nodes (float scalar, RGB and
+   * attenuation per node), evaluated exactly. A function with non-default
+   * midpoint or sharpness is not piecewise linear; it is sampled at this many
+   * intervals instead (1024 to 65536, default 4096), as is the reference.
    */
   vtkSetClampMacro(TransferFunctionSize, int, 1024, 65536);
   vtkGetMacro(TransferFunctionSize, int);
@@ -160,6 +162,7 @@ public:
   vtkGetMacro(LastRenderSplit, bool);
   vtkGetMacro(LastRenderConstantAttenuation, bool);
   vtkGetMacro(LastRenderCellScalars, bool);
+  vtkGetMacro(LastRenderOpaqueDepth, bool);
   vtkGetMacro(GeometryUploadCount, int);
   vtkGetMacro(ScalarUploadCount, int);
   vtkGetMacro(TransferFunctionUploadCount, int);
@@ -178,6 +181,7 @@ protected:
   bool LastRenderSplit = false;
   bool LastRenderConstantAttenuation = false;
   bool LastRenderCellScalars = false;
+  bool LastRenderOpaqueDepth = false;
   int GeometryUploadCount = 0;
   int ScalarUploadCount = 0;
   int TransferFunctionUploadCount = 0;

@@ -24,6 +24,12 @@ vtkStandardNewMacro(vtkPartialPreIntegrationReference);
 vtkPartialPreIntegrationReference::~vtkPartialPreIntegrationReference()
 {
   this->SetArrayName(nullptr);
+  this->SetOpaqueDepth(nullptr);
+}
+
+void vtkPartialPreIntegrationReference::SetOpaqueDepth(vtkFloatArray* depth)
+{
+  vtkSetObjectBodyMacro(OpaqueDepth, vtkFloatArray, depth);
 }
 
 void vtkPartialPreIntegrationReference::PrintSelf(ostream& os, vtkIndent indent)
@@ -31,6 +37,7 @@ void vtkPartialPreIntegrationReference::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(active scalars)") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "OpaqueDepth: " << (this->OpaqueDepth ? "set" : "none") << "\n";
   os << indent << "AttenuationConvention: "
      << (this->AttenuationConvention == 0 ? "Linear" : "Logarithmic") << "\n";
 }
@@ -127,7 +134,7 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   const ppi::Attenuation convention = this->AttenuationConvention == 0
     ? ppi::Attenuation::Linear
     : ppi::Attenuation::Logarithmic;
-  if (!ppi::TransferFunctionFromProperty(property, range, convention, tf, error))
+  if (!ppi::TransferFunctionFromProperty(property, range, convention, 4096, tf, error))
   {
     vtkErrorMacro("Invalid volume property: " << error);
     return false;
@@ -150,6 +157,16 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   }
   view.Width = width;
   view.Height = height;
+  if (this->OpaqueDepth)
+  {
+    if (this->OpaqueDepth->GetNumberOfValues() != static_cast<vtkIdType>(width) * height)
+    {
+      vtkErrorMacro("OpaqueDepth has " << this->OpaqueDepth->GetNumberOfValues()
+                                       << " values, the image " << width * height);
+      return false;
+    }
+    view.Depth = this->OpaqueDepth->GetPointer(0);
+  }
   std::vector<float> image;
   ppi::RenderExact(mesh, tf, view, image, this->NumberOfThreads);
   std::copy(image.begin(), image.end(), rgba->GetPointer(0));

@@ -49,6 +49,16 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Optional depth of opaque geometry: width*height window depth values (0..1,
+   * as vtkRenderWindow::GetZbufferData returns them, row 0 at the bottom).
+   * Each ray stops at that depth; 1 means nothing opaque. nullptr: none.
+   */
+  void SetOpaqueDepth(vtkFloatArray* depth);
+  vtkFloatArray* GetOpaqueDepth() { return this->OpaqueDepth; }
+  ///@}
+
   /**
    * Renders premultiplied RGBA (width*height tuples, row 0 at the bottom,
    * transparent black background) into rgba. Returns false with an error for
@@ -62,6 +72,7 @@ protected:
   ~vtkPartialPreIntegrationReference() override;
 
   char* ArrayName = nullptr;
+  vtkFloatArray* OpaqueDepth = nullptr;
   int NumberOfThreads = 0;
   int AttenuationConvention = 0;
 

@@ -9,22 +9,19 @@
 //   PPI_MODE 2: partial pre-integration, Psi in closed form (float).
 // Features chosen per render by the mapper (only what the scene needs):
 //   PPI_PERSPECTIVE    rays from the eye, else parallel rays
-//   PPI_SPLIT          split the segment at every transfer-function node
+//   PPI_SPLIT          split segments of cells that nodes cut at every node
 //   PPI_CONSTANT_TAU   attenuation is the same everywhere: Psi(a,a) closed form
 //   PPI_CELL_SCALARS   one scalar per cell: constant colour and attenuation
 //   PPI_OPAQUE_DEPTH   stop segments at the opaque geometry's depth
 // Output is premultiplied RGBA for back-to-front "over" blending.
 in vec3 positionVC;
-flat in vec4 bary0;
-flat in vec4 bary1;
-flat in vec4 bary2;
-flat in vec4 bary3;
-flat in vec4 scalarPlane;
+flat in mat4 barycentric;  // columns: the half-spaces beta_k(x) = dot(xyz, x) + w
+flat in vec4 scalarPlane;  // s(x) = dot(xyz, x) + w
+flat in mat4 cornerValues; // columns: rgb, tau at the corners
+flat in ivec2 nodeRange;   // the nodes strictly inside this cell's scalar range
 
 uniform vec3 eyeVC;        // perspective: the eye; parallel: the direction of view
 uniform vec4 nearPlaneVC;  // inside where dot(xyz, x) + w >= 0
-uniform sampler2D transferFunctionTexture; // rgb: colour, a: attenuation per unit length
-uniform vec2 transferFunctionMap;          // texture coordinate = s * x + y
 #if PPI_MODE == 1
 uniform sampler2D psiTexture;
 uniform vec2 psiMap;                        // texture coordinate = u * x + y
@@ -32,15 +29,14 @@ uniform vec2 psiMap;                        // texture coordinate = u * x + y
 #if PPI_MODE == 2
 uniform float psiSeries[21];                // Psi = sum_n sum_k c[n(n+1)/2 + k] a^(n-k) b^k, n <= 5
 #endif
-#ifdef PPI_SPLIT
 uniform samplerBuffer nodePositions;        // sorted scalar values of the nodes
 uniform samplerBuffer nodeValues;           // rgb, tau at each node
 uniform int nodeCount;
+#ifdef PPI_SPLIT
 uniform int maxPieces;
 #endif
 #ifdef PPI_OPAQUE_DEPTH
-uniform sampler2D opaqueDepthTexture;       // window depth of opaque geometry
-uniform ivec2 depthOrigin;                  // this viewport's offset in that texture
+uniform sampler2D opaqueDepthTexture;       // window depth of opaque geometry, this viewport
 uniform vec2 viewportScale;                 // 2 / viewport size
 uniform mat4 DCVCMatrix;                    // clip to view (inverse projection)
 #endif
@@ -63,17 +59,14 @@ void clipHalfSpace(vec4 plane, vec3 o, vec3 d, inout float tIn, inout float tOut
   }
 }
 
-#ifdef PPI_SPLIT
 float nodePosition(int i)
 {
   return texelFetch(nodePositions, i).r;
 }
 
-// index of the first node with position > s (nodeCount if none)
-int upperBound(float s)
+// index of the first node with position > s among [lo, hi), else hi
+int upperBound(float s, int lo, int hi)
 {
-  int lo = 0;
-  int hi = nodeCount;
   while (lo < hi)
   {
     int mid = (lo + hi) / 2;
@@ -89,7 +82,7 @@ int upperBound(float s)
   return lo;
 }
 
-// the piecewise-linear transfer function, exactly, given upperBound(s)
+// the transfer function at s, given upper = index of the first node > s
 vec4 transferFunctionAt(float s, int upper)
 {
   if (upper == 0)
@@ -104,17 +97,6 @@ vec4 transferFunctionAt(float s, int upper)
   float x1 = nodePosition(upper);
   return mix(texelFetch(nodeValues, upper - 1), texelFetch(nodeValues, upper), (s - x0) / (x1 - x0));
 }
-
-vec4 transferFunction(float s)
-{
-  return transferFunctionAt(s, upperBound(s));
-}
-#else
-vec4 transferFunction(float s)
-{
-  return textureLod(transferFunctionTexture, vec2(s * transferFunctionMap.x + transferFunctionMap.y, 0.5), 0.0);
-}
-#endif
 
 #if PPI_MODE == 2
 // exp(x^2) erfc(x), x >= 0, relative error < 1.2e-7 (Numerical Recipes' erfcc
@@ -209,14 +191,21 @@ float psiExact(float a, float b, float zeta)
 // and attenuation vary linearly from front to back.
 vec4 integrate(vec4 front, vec4 back, float D)
 {
-  float a = front.a * D;
-  float b = back.a * D;
+  float a = max(front.a, 0.0) * D;
+  float b = max(back.a, 0.0) * D;
   float zeta = exp(-0.5 * (a + b));
 #if PPI_MODE == 0
   return vec4(0.5 * (front.rgb + back.rgb) * (1.0 - zeta), 1.0 - zeta);
 #else
+  if (a + b < 0.05)
+  {
+    // thin segment: 1 - Psi and Psi - zeta to second order (error < 2e-7 relative to alpha)
+    float omp = (2.0 * a + b) / 6.0 - (8.0 * a * a + 9.0 * a * b + 3.0 * b * b) / 120.0;
+    float pmz = (a + 2.0 * b) / 6.0 - (7.0 * a * a + 21.0 * a * b + 12.0 * b * b) / 120.0;
+    return vec4(front.rgb * omp + back.rgb * pmz, 1.0 - zeta);
+  }
 #ifdef PPI_CONSTANT_TAU
-  float psi = a < 1.0e-3 ? 1.0 - a * (0.5 - a / 6.0) : (1.0 - exp(-a)) / a;
+  float psi = (1.0 - exp(-a)) / a;
 #elif PPI_MODE == 1
   vec2 u = 1.0 - inversesqrt(1.0 + vec2(a, b));
   float psi = textureLod(psiTexture, u * psiMap.x + psiMap.y, 0.0).r;
@@ -236,17 +225,19 @@ void main()
   vec3 o = positionVC;
   vec3 d = eyeVC;
 #endif
-  float tIn = -3.0e38;
-  float tOut = 3.0e38;
-  clipHalfSpace(bary0, o, d, tIn, tOut);
-  clipHalfSpace(bary1, o, d, tIn, tOut);
-  clipHalfSpace(bary2, o, d, tIn, tOut);
-  clipHalfSpace(bary3, o, d, tIn, tOut);
+  // beta_k along the ray: A_k + t B_k; the cell is where all are >= 0
+  vec4 A = vec4(o, 1.0) * barycentric;
+  vec4 B = vec4(d, 0.0) * barycentric;
+  vec4 t = -A / B;
+  vec4 entering = mix(vec4(-3.0e38), t, greaterThan(B, vec4(0.0)));
+  vec4 leaving = mix(vec4(3.0e38), t, lessThan(B, vec4(0.0)));
+  float tIn = max(max(entering.x, entering.y), max(entering.z, entering.w));
+  float tOut = min(min(leaving.x, leaving.y), min(leaving.z, leaving.w));
   clipHalfSpace(nearPlaneVC, o, d, tIn, tOut);
 #ifdef PPI_OPAQUE_DEPTH
   {
     // the opaque surface seen through this pixel, in view coordinates
-    float depth = texelFetch(opaqueDepthTexture, ivec2(gl_FragCoord.xy) + depthOrigin, 0).r;
+    float depth = texelFetch(opaqueDepthTexture, ivec2(gl_FragCoord.xy), 0).r;
     if (depth < 1.0)
     {
       vec4 ndc = vec4(gl_FragCoord.xy * viewportScale - 1.0, 2.0 * depth - 1.0, 1.0);
@@ -266,48 +257,55 @@ void main()
   }
   float D = (tOut - tIn) * length(d);
 #ifdef PPI_CELL_SCALARS
-  vec4 value = transferFunction(scalarPlane.w);
+  vec4 value = cornerValues[0];
   float zeta = exp(-value.a * D);
   gl_FragData[0] = vec4(value.rgb * (1.0 - zeta), 1.0 - zeta);
 #else
-  float sF = dot(scalarPlane.xyz, o + tIn * d) + scalarPlane.w;
-  float sB = dot(scalarPlane.xyz, o + tOut * d) + scalarPlane.w;
+  if (nodeRange.x < nodeRange.y)
+  {
+    // nodes cut this cell: the function is not linear over it
+    float sF = dot(scalarPlane.xyz, o + tIn * d) + scalarPlane.w;
+    float sB = dot(scalarPlane.xyz, o + tOut * d) + scalarPlane.w;
 #ifdef PPI_SPLIT
-  // pieces between consecutive nodes, composited front to back
-  int upper = upperBound(sF);
-  vec4 front = transferFunctionAt(sF, upper);
-  vec4 acc = vec4(0.0);
-  float lambda = 0.0;
-  int step = sB > sF ? 1 : -1;
-  int i = sB > sF ? upper : upper - 1;
-  // skip a node lying exactly at sF when going down
-  if (step < 0 && i >= 0 && nodePosition(i) >= sF)
-  {
-    i -= 1;
-  }
-  for (int k = 0; k < maxPieces; ++k)
-  {
-    if (i < 0 || i >= nodeCount)
+    // pieces between consecutive nodes, front to back
+    int upper = upperBound(sF, nodeRange.x, nodeRange.y);
+    vec4 front = transferFunctionAt(sF, upper);
+    vec4 acc = vec4(0.0);
+    float lambda = 0.0;
+    int step = sB > sF ? 1 : -1;
+    int i = sB > sF ? upper : upper - 1;
+    if (step < 0 && i >= nodeRange.x && nodePosition(i) >= sF)
     {
-      break;
+      i -= 1; // a node exactly at sF
     }
-    float x = nodePosition(i);
-    if ((step > 0 && x >= sB) || (step < 0 && x <= sB))
+    for (int k = 0; k < maxPieces; ++k)
     {
-      break;
+      if (i < nodeRange.x || i >= nodeRange.y)
+      {
+        break;
+      }
+      float x = nodePosition(i);
+      if ((step > 0 && x >= sB) || (step < 0 && x <= sB))
+      {
+        break;
+      }
+      float next = (x - sF) / (sB - sF);
+      vec4 back = texelFetch(nodeValues, i);
+      acc += (1.0 - acc.a) * integrate(front, back, D * (next - lambda));
+      front = back;
+      lambda = next;
+      i += step;
     }
-    float next = (x - sF) / (sB - sF);
-    vec4 back = texelFetch(nodeValues, i);
-    vec4 piece = integrate(front, back, D * (next - lambda));
-    acc += (1.0 - acc.a) * piece;
-    front = back;
-    lambda = next;
-    i += step;
-  }
-  vec4 piece = integrate(front, transferFunction(sB), D * (1.0 - lambda));
-  gl_FragData[0] = acc + (1.0 - acc.a) * piece;
+    vec4 back = transferFunctionAt(sB, upperBound(sB, nodeRange.x, nodeRange.y));
+    gl_FragData[0] = acc + (1.0 - acc.a) * integrate(front, back, D * (1.0 - lambda));
 #else
-  gl_FragData[0] = integrate(transferFunction(sF), transferFunction(sB), D);
+    // not split (Average mode, or splitting off): the values at both ends only
+    gl_FragData[0] = integrate(transferFunctionAt(sF, upperBound(sF, nodeRange.x, nodeRange.y)),
+      transferFunctionAt(sB, upperBound(sB, nodeRange.x, nodeRange.y)), D);
 #endif
+    return;
+  }
+  // no node inside the cell: colour and attenuation are linear over it
+  gl_FragData[0] = integrate(cornerValues * (A + tIn * B), cornerValues * (A + tOut * B), D);
 #endif
 }

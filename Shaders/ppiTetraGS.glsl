@@ -13,16 +13,75 @@ uniform usamplerBuffer orderTexture; // cell ids, back to front
 #ifdef PPI_CELL_SCALARS
 uniform samplerBuffer cellScalarTexture;
 #endif
+uniform samplerBuffer nodePositions; // sorted scalar values of the transfer-function nodes
+uniform samplerBuffer nodeValues;    // rgb, tau at each node
+uniform int nodeCount;
 uniform mat4 MCVCMatrix; // model (re-centred) to view
 uniform mat4 VCDCMatrix; // view to clip
 uniform vec3 eyeVC;      // perspective: the eye; parallel: the direction of view
 
 out vec3 positionVC;
-flat out vec4 bary0;
-flat out vec4 bary1;
-flat out vec4 bary2;
-flat out vec4 bary3;
-flat out vec4 scalarPlane;
+flat out mat4 barycentric;  // columns: the half-spaces beta_k(x) = dot(xyz, x) + w
+flat out vec4 scalarPlane;  // s(x) = dot(xyz, x) + w
+flat out mat4 cornerValues; // columns: rgb, tau of the transfer function at the corners
+flat out ivec2 nodeRange;   // the nodes strictly inside the cell's scalar range
+
+// index of the first node with position > s (nodeCount if none)
+int upperBound(float s)
+{
+  int lo = 0;
+  int hi = nodeCount;
+  while (lo < hi)
+  {
+    int mid = (lo + hi) / 2;
+    if (texelFetch(nodePositions, mid).r > s)
+    {
+      hi = mid;
+    }
+    else
+    {
+      lo = mid + 1;
+    }
+  }
+  return lo;
+}
+
+// index of the first node with position >= s
+int lowerBound(float s)
+{
+  int lo = 0;
+  int hi = nodeCount;
+  while (lo < hi)
+  {
+    int mid = (lo + hi) / 2;
+    if (texelFetch(nodePositions, mid).r >= s)
+    {
+      hi = mid;
+    }
+    else
+    {
+      lo = mid + 1;
+    }
+  }
+  return lo;
+}
+
+// the piecewise-linear transfer function, exactly
+vec4 transferFunction(float s)
+{
+  int upper = upperBound(s);
+  if (upper == 0)
+  {
+    return texelFetch(nodeValues, 0);
+  }
+  if (upper >= nodeCount)
+  {
+    return texelFetch(nodeValues, nodeCount - 1);
+  }
+  float x0 = texelFetch(nodePositions, upper - 1).r;
+  float x1 = texelFetch(nodePositions, upper).r;
+  return mix(texelFetch(nodeValues, upper - 1), texelFetch(nodeValues, upper), (s - x0) / (x1 - x0));
+}
 
 void main()
 {
@@ -52,10 +111,23 @@ void main()
   B[3] = vec4(inv[2], -dot(inv[2], v[0]));
   B[0] = vec4(0.0, 0.0, 0.0, 1.0) - B[1] - B[2] - B[3];
 #ifdef PPI_CELL_SCALARS
-  vec4 S = vec4(0.0, 0.0, 0.0, texelFetch(cellScalarTexture, cell).r);
+  float cellScalar = texelFetch(cellScalarTexture, cell).r;
+  vec4 S = vec4(0.0, 0.0, 0.0, cellScalar);
+  vec4 value = transferFunction(cellScalar);
+  mat4 values = mat4(value, value, value, value);
+  ivec2 inside = ivec2(0, 0);
 #else
   vec4 S = p[0].w * B[0] + p[1].w * B[1] + p[2].w * B[2] + p[3].w * B[3];
+  // Between nodes the transfer function is linear, and so are colour and
+  // attenuation over a cell that no node cuts: the corner values then give
+  // them anywhere in the cell. Cells that nodes cut are split per fragment.
+  mat4 values = mat4(transferFunction(p[0].w), transferFunction(p[1].w),
+    transferFunction(p[2].w), transferFunction(p[3].w));
+  float lo = min(min(p[0].w, p[1].w), min(p[2].w, p[3].w));
+  float hi = max(max(p[0].w, p[1].w), max(p[2].w, p[3].w));
+  ivec2 inside = ivec2(upperBound(lo), lowerBound(hi));
 #endif
+  mat4 bary = mat4(B[0], B[1], B[2], B[3]);
   for (int k = 0; k < 4; ++k)
   {
 #ifdef PPI_PERSPECTIVE
@@ -71,11 +143,10 @@ void main()
     {
       vec3 corner = v[(k + c) % 4];
       positionVC = corner;
-      bary0 = B[0];
-      bary1 = B[1];
-      bary2 = B[2];
-      bary3 = B[3];
+      barycentric = bary;
       scalarPlane = S;
+      cornerValues = values;
+      nodeRange = inside;
       gl_Position = VCDCMatrix * vec4(corner, 1.0);
       EmitVertex();
     }

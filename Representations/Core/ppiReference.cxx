@@ -241,6 +241,38 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
     }
   }
 
+  // Where opaque geometry ends each ray (ray parameter, 1 = far plane).
+  std::vector<double> tLimit(static_cast<size_t>(W) * H, 1.0);
+  if (view.Depth)
+  {
+    for (int j = 0; j < H; ++j)
+    {
+      for (int i = 0; i < W; ++i)
+      {
+        const double depth = view.Depth[static_cast<size_t>(j) * W + i];
+        if (!(depth < 1.0))
+        {
+          continue;
+        }
+        const double x = 2.0 * (i + 0.5) / W - 1.0, y = 2.0 * (j + 0.5) / H - 1.0;
+        const double n4[4] = { x, y, -1.0, 1.0 }, f4[4] = { x, y, 1.0, 1.0 },
+                     s4[4] = { x, y, 2.0 * depth - 1.0, 1.0 };
+        double nw[4], fw[4], sw[4];
+        Transform(clipToWorld, n4, nw);
+        Transform(clipToWorld, f4, fw);
+        Transform(clipToWorld, s4, sw);
+        double num = 0, den = 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double d = fw[c] / fw[3] - nw[c] / nw[3];
+          num += (sw[c] / sw[3] - nw[c] / nw[3]) * d;
+          den += d * d;
+        }
+        tLimit[static_cast<size_t>(j) * W + i] = std::max(0.0, num / den);
+      }
+    }
+  }
+
   // Bin tetrahedra into bands of rows, then integrate bands in parallel.
   const int band = 8;
   const int nbands = (H + band - 1) / band;
@@ -285,7 +317,7 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
               o[c] = nw[c] / nw[3];
               d[c] = fw[c] / fw[3] - o[c];
             }
-            double tin = 0.0, tout = 1.0;
+            double tin = 0.0, tout = tLimit[static_cast<size_t>(j) * W + i];
             double A[4] = { 0, 0, 0, 0 }, B[4] = { 0, 0, 0, 0 };
             for (int q = 0; q < 4 && tin < tout; ++q)
             {

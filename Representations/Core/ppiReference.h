@@ -48,6 +48,9 @@ struct View
   double WorldToClip[16]; // row-major, x_clip = M x_world
   int Width = 0;
   int Height = 0;
+  /// Optional window depth (0..1, Width*Height, row 0 at the bottom) of opaque
+  /// geometry: each ray stops there. nullptr or 1: nothing opaque.
+  const float* Depth = nullptr;
 };
 
 /// Renders premultiplied RGBA (Width*Height*4 floats, row 0 at the bottom) over

@@ -162,6 +162,12 @@ int TestSingleTetrahedron(int, char*[])
         convention ? "log" : "linear", err[0].Covered, err[0].Edge, err[0].Max, err[1].Max,
         std::max(err[0].EdgeMax, err[1].EdgeMax), err[2].Max);
       ++runs;
+      // Average mode is only the speed baseline, but it must stay sane
+      if (!(err[2].Max < 0.35) || err[2].Covered < 500)
+      {
+        std::printf("  FAILED (average): error %g (must stay below 0.35)\n", err[2].Max);
+        ++failures;
+      }
       for (int m = 0; m < 2; ++m)
       {
         const bool ok = err[m].Covered > 500 && err[m].Max <= tolerance &&

@@ -1,0 +1,103 @@
+"""Issue 8: opaque surfaces cut ray segments at their depth. An opaque plane and
+an opaque sphere inside a volume, parallel and perspective: our float image
+must match the exact reference stopped at the same depth (within 1/255), and
+the final picture must match exact-volume-over-surfaces. VTK's projected
+tetrahedra mapper (whole-fragment depth test) is measured for the record.
+Usage: TestOpaqueGeometry.py TEMPDIR"""
+import os
+import sys
+
+import numpy as np
+import vtk
+
+import ppi_scenes as S
+
+temp = sys.argv[1] if len(sys.argv) > 1 else "."
+W = H = 128
+failures = []
+grid = S.random_mesh(n_points=600, seed=3)
+prop = S.simple_property(((0.0, 0.2), (1.0, 0.9)), unit_distance=0.15)
+
+
+def surface(kind):
+    if kind == "plane":
+        src = vtk.vtkPlaneSource()
+        src.SetOrigin(-0.2, -0.2, 0.45)
+        src.SetPoint1(1.2, -0.2, 0.55)
+        src.SetPoint2(-0.2, 1.2, 0.45)
+        src.SetResolution(4, 4)
+    else:
+        src = vtk.vtkSphereSource()
+        src.SetCenter(0.5, 0.5, 0.5)
+        src.SetRadius(0.28)
+        src.SetThetaResolution(48)
+        src.SetPhiResolution(48)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(src.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(0.9, 0.9, 0.9)
+    return actor
+
+
+for kind in ("plane", "sphere"):
+    for parallel in (False, True):
+        name = "%s_%s" % (kind, "parallel" if parallel else "perspective")
+        sc = S.Scene(grid, prop, S.vtkPartialPreIntegrationMapper(), size=(W, H))
+        actor = surface(kind)
+        sc.renderer.AddActor(actor)
+        sc.camera.SetParallelProjection(parallel)
+        sc.default_view(azimuth=25, elevation=35, dolly=1.2)
+        # the surfaces alone: their colour and depth
+        sc.volume.VisibilityOff()
+        sc.window.Render()
+        surf_rgb, _ = sc.rgb()
+        depth = vtk.vtkFloatArray()
+        sc.window.GetZbufferData(0, 0, W - 1, H - 1, depth)
+        sc.volume.VisibilityOn()
+        sc.window.Render()
+        used = sc.mapper.GetLastRenderOpaqueDepth()
+        ours = sc.float_image()
+        final, _ = sc.rgb()
+        ref = S.vtkPartialPreIntegrationReference()
+        ref.SetOpaqueDepth(depth)
+        out = vtk.vtkFloatArray()
+        ref.Render(grid, prop, sc.camera, W, H, out)
+        exact = S.vtk_to_numpy(out).reshape(H, W, 4).copy()
+        e = S.errors(ours, exact)
+        composite = exact[..., :3] + (1 - exact[..., 3:4]) * surf_rgb / 255.0
+        ef = S.errors(final / 255.0, composite)
+        # VTK's mapper on the same scene
+        pt = S.Scene(grid, prop, vtk.vtkOpenGLProjectedTetrahedraMapper(), size=(W, H))
+        pt.renderer.AddActor(surface(kind))
+        pt.camera.DeepCopy(sc.camera)
+        pt.window.Render()
+        pt_rgb, _ = pt.rgb()
+        ept = S.errors(pt_rgb / 255.0, composite)
+        # without cutting, how much would be wrong?
+        sc.renderer.RemoveActor(actor)
+        sc.window.Render()
+        uncut = S.errors(sc.float_image(), exact)
+        ok = used and e["max"] <= 1 / 255.0 and ef["max"] <= 2 / 255.0 and uncut["max"] > 10 * e["max"]
+        print("%s %-22s volume max %.5f, picture max %.4f (VTK PT %.4f), uncut volume would err %.4f" % (
+            "ok  " if ok else "FAIL", name, e["max"], ef["max"], ept["max"], uncut["max"]))
+        S.write_png(np.concatenate([composite, final / 255.0, pt_rgb / 255.0], axis=1),
+                    os.path.join(temp, "TestOpaqueGeometry_%s.png" % name))
+        if not ok:
+            failures.append(name)
+
+# translucent geometry with a volume: documented behaviour, no crash, finite image
+sc = S.Scene(grid, prop, S.vtkPartialPreIntegrationMapper(), size=(W, H))
+actor = surface("sphere")
+actor.GetProperty().SetOpacity(0.5)
+sc.renderer.AddActor(actor)
+sc.default_view()
+sc.window.Render()
+img = sc.float_image()
+rgb, _ = sc.rgb()
+ok = bool(np.isfinite(img).all()) and not sc.mapper.GetLastRenderOpaqueDepth() and rgb.max() > 0
+print("%s translucent sphere: rendered, not cut (translucent surfaces do not write depth for us)" % ("ok  " if ok else "FAIL"))
+if not ok:
+    failures.append("translucent")
+print("%d passed, %d failed" % (5 - len(failures), len(failures)))
+sys.exit(1 if failures else 0)
