@@ -8,7 +8,9 @@
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetTriangleFilter.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -120,10 +122,13 @@ public:
   std::vector<uint32_t> Tets;        // 4 point ids per drawn cell
   std::vector<float> CellScalars;    // per drawn cell, when cell data
   std::vector<float> Centroids;      // xyz per drawn cell
-  std::vector<float> Spheres;        // circumcentre xyz, squared radius per drawn cell
+  std::vector<double> Spheres;       // circumcentre xyz, |c|^2 - r^2 per drawn cell
   std::vector<vtkIdType> CellIds;    // input cell id per drawn cell
   std::vector<uint32_t> Order;       // drawn cells, back to front
   ppi::DepthSorter Sorter;
+  vtkNew<vtkDataSetTriangleFilter> Tetrahedralize; // for inputs with other cells
+  vtkMTimeType TetrahedralizedTime = 0;
+  vtkIdType NonFiniteScalars = 0;
   bool CellData = false;
   double ScalarRange[2] = { 0, 1 };
 
@@ -272,6 +277,17 @@ bool vtkPartialPreIntegrationMapper::GetLastImage(vtkRenderWindow* window, vtkFl
   return true;
 }
 
+void vtkPartialPreIntegrationMapper::GetLastCellOrder(vtkIdTypeArray* ids)
+{
+  const Internals& I = *this->Impl;
+  ids->SetNumberOfComponents(1);
+  ids->SetNumberOfTuples(static_cast<vtkIdType>(I.Order.size()));
+  for (size_t k = 0; k < I.Order.size(); ++k)
+  {
+    ids->SetValue(static_cast<vtkIdType>(k), I.CellIds[I.Order[k]]);
+  }
+}
+
 void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& I = *this->Impl;
@@ -294,6 +310,29 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   if (!input || input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
   {
     return; // nothing to draw
+  }
+  if (!property)
+  {
+    vtkErrorMacro("The volume has no property");
+    return;
+  }
+  // Other cells than tetrahedra: tetrahedralize (as ParaView's volume representation does).
+  if (!input->IsHomogeneous() || input->GetCellType(0) != VTK_TETRA)
+  {
+    if (I.TetrahedralizedTime != input->GetMTime())
+    {
+      I.Tetrahedralize->SetInputData(input);
+      I.Tetrahedralize->TetrahedraOnlyOn();
+      I.Tetrahedralize->Update();
+      I.TetrahedralizedTime = input->GetMTime();
+      vtkWarningMacro("The input has cells other than tetrahedra; rendering its tetrahedralization ("
+        << I.Tetrahedralize->GetOutput()->GetNumberOfCells() << " tetrahedra)");
+    }
+    input = I.Tetrahedralize->GetOutput();
+    if (input->GetNumberOfCells() == 0)
+    {
+      return;
+    }
   }
 
   // 1. Mesh: geometry (points, cells) and scalars, rebuilt only when changed.
@@ -399,20 +438,20 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) /
             det;
         }
+        // re-centred circumcentre c = p0 + cc, and |c|^2 - r^2 = |p0|^2 + 2 p0.cc
+        // (r = |cc|), which stays moderate for the huge spheres of slivers
+        double power = 0;
         for (int j = 0; j < 3; ++j)
         {
-          I.Spheres.push_back(static_cast<float>(q[0][j] + cc[j] - I.Center[j]));
+          const double p0 = q[0][j] - I.Center[j];
+          I.Spheres.push_back(p0 + cc[j]);
+          power += p0 * (p0 + 2.0 * cc[j]);
         }
-        I.Spheres.push_back(static_cast<float>(cc[0] * cc[0] + cc[1] * cc[1] + cc[2] * cc[2]));
+        I.Spheres.push_back(power);
       }
       I.CellIds.push_back(c);
     }
-    if (skipped)
-    {
-      vtkErrorMacro(<< skipped << " of " << nc
-                    << " cells are not tetrahedra and are not rendered; tetrahedralize the "
-                       "input first (vtkDataSetTriangleFilter)");
-    }
+    (void)skipped; // the input is all tetrahedra here
     I.GeometryTime = geometryTime;
   }
   if (scalarsChanged)
@@ -451,6 +490,19 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     }
     I.ScalarRange[0] = lo;
     I.ScalarRange[1] = hi;
+    vtkIdType nonFinite = 0;
+    const vtkIdType nvalues = I.CellData ? static_cast<vtkIdType>(I.CellScalars.size())
+                                         : input->GetNumberOfPoints();
+    for (vtkIdType i = 0; i < nvalues; ++i)
+    {
+      nonFinite += !std::isfinite(I.CellData ? I.CellScalars[i] : I.Points[4 * i + 3]);
+    }
+    if (nonFinite && nonFinite != I.NonFiniteScalars)
+    {
+      vtkWarningMacro(<< nonFinite << (I.CellData ? " cells" : " points")
+                      << " have NaN or infinite scalars; the cells using them are not rendered");
+    }
+    I.NonFiniteScalars = nonFinite;
   }
   if (I.Tets.empty())
   {
@@ -862,5 +914,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     I.OrderTB.Bytes + (I.CellData ? I.CellScalarTB.Bytes : 0) +
     4 * static_cast<size_t>(I.PsiTextureSize) * I.PsiTextureSize +
     16 * static_cast<size_t>(width) * height);
-  vtkOpenGLCheckErrorMacro("failed after Render");
+  for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError())
+  {
+    vtkErrorMacro("OpenGL error 0x" << std::hex << error << std::dec << " while rendering");
+  }
 }

@@ -27,6 +27,7 @@
 #include "vtkPartialPreIntegrationModule.h" // for export macro
 
 class vtkFloatArray;
+class vtkIdTypeArray;
 
 class VTKPARTIALPREINTEGRATION_EXPORT vtkPartialPreIntegrationMapper
   : public vtkOpenGLProjectedTetrahedraMapper
@@ -147,6 +148,12 @@ public:
   /// Size of the image GetLastImage returns.
   vtkGetVector2Macro(LastImageSize, int);
   ///@}
+
+  /**
+   * The input cell ids in the order of the last render, back to front (cells
+   * of zero volume are not drawn). For tests of the visibility order.
+   */
+  void GetLastCellOrder(vtkIdTypeArray* ids);
 
   /// Bytes of GPU memory held by this mapper's buffers and textures.
   vtkGetMacro(GPUMemoryBytes, vtkIdType);

@@ -7,6 +7,8 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkNew.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -50,6 +52,15 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
     vtkErrorMacro("Render needs a grid, a volume property, a camera, an output array and a "
                   "positive size");
     return false;
+  }
+  vtkNew<vtkDataSetTriangleFilter> tetrahedralize;
+  if (input->GetNumberOfCells() > 0 && (!input->IsHomogeneous() || input->GetCellType(0) != VTK_TETRA))
+  {
+    // as the mapper does
+    tetrahedralize->SetInputData(input);
+    tetrahedralize->TetrahedraOnlyOn();
+    tetrahedralize->Update();
+    input = tetrahedralize->GetOutput();
   }
   vtkDataArray* scalars = nullptr;
   bool cellData = false;

@@ -112,11 +112,20 @@ void main()
   B[0] = vec4(0.0, 0.0, 0.0, 1.0) - B[1] - B[2] - B[3];
 #ifdef PPI_CELL_SCALARS
   float cellScalar = texelFetch(cellScalarTexture, cell).r;
+  if (isnan(cellScalar) || isinf(cellScalar))
+  {
+    return; // no defined value: not rendered
+  }
   vec4 S = vec4(0.0, 0.0, 0.0, cellScalar);
   vec4 value = transferFunction(cellScalar);
   mat4 values = mat4(value, value, value, value);
   ivec2 inside = ivec2(0, 0);
 #else
+  vec4 corner = vec4(p[0].w, p[1].w, p[2].w, p[3].w);
+  if (any(isnan(corner)) || any(isinf(corner)))
+  {
+    return; // no defined field: not rendered
+  }
   vec4 S = p[0].w * B[0] + p[1].w * B[1] + p[2].w * B[2] + p[3].w * B[3];
   // Between nodes the transfer function is linear, and so are colour and
   // attenuation over a cell that no node cuts: the corner values then give

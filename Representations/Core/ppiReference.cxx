@@ -194,6 +194,15 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
     {
       continue; // zero volume: contributes nothing
     }
+    bool finiteField = mesh.CellScalars ? std::isfinite(mesh.Scalars[t]) : true;
+    for (int k = 0; k < 4 && !mesh.CellScalars; ++k)
+    {
+      finiteField = finiteField && std::isfinite(mesh.Scalars[ids[k]]);
+    }
+    if (!finiteField)
+    {
+      continue; // NaN or infinite scalars: not rendered (as the mapper does)
+    }
     std::array<double, 16>& g = planes[t];
     const double* rows[3] = { c0, c1, c2 };
     for (int k = 1; k < 4; ++k)

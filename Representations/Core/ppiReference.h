@@ -7,7 +7,8 @@
  * Per pixel-centre ray: exact ray-tetrahedron intersection (barycentric
  * half-spaces), scalars at entry and exit, each segment split at every
  * transfer-function node it crosses, each piece integrated in closed form
- * (ppi::IntegrateSegment), pieces and cells composited front to back.
+ * (ppi::IntegrateSegment), pieces and cells composited front to back. Cells
+ * with a NaN or infinite scalar are skipped, as the GPU mapper skips them.
  */
 #ifndef ppiReference_h
 #define ppiReference_h

@@ -46,22 +46,22 @@ void DepthSorter::Sort(const float* centroids, size_t n, const double eye[3],
   this->RadixSort(order);
 }
 
-void DepthSorter::SortPower(const float* spheres, const float* centroids, size_t n,
+void DepthSorter::SortPower(const double* spheres, const float* centroids, size_t n,
   const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& order)
 {
   // centroid order first: the stable radix sort keeps it among equal power
   // distances (cospherical cells, e.g. a tetrahedralized hexahedron)
   this->Sort(centroids, n, eye, direction, perspective, order);
   this->OrderTmp2.assign(order.begin(), order.end());
+  const double e2 = eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2];
   for (size_t j = 0; j < n; ++j)
   {
     const uint32_t i = this->OrderTmp2[j];
-    const float* c = spheres + 4 * i;
+    const double* c = spheres + 4 * i;
     double depth;
     if (perspective)
     {
-      const double x = c[0] - eye[0], y = c[1] - eye[1], z = c[2] - eye[2];
-      depth = x * x + y * y + z * z - c[3];
+      depth = e2 - 2.0 * (eye[0] * c[0] + eye[1] * c[1] + eye[2] * c[2]) + c[3];
     }
     else
     {

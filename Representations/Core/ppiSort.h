@@ -26,13 +26,14 @@ public:
 
   /**
    * The same with power distances: spheres holds xyz = circumcentre, w =
-   * squared radius per cell; depth = |c - eye|^2 - r^2 (perspective) or
-   * dot(c, direction) (parallel). For a Delaunay mesh this order is a correct
+   * |c|^2 - r^2 (the power of the origin; stays moderate for the huge spheres
+   * of slivers) per cell, in double; depth = |eye|^2 - 2 eye.c + w
+   * = |c - eye|^2 - r^2 (perspective) or dot(c, direction) (parallel). For a Delaunay mesh this order is a correct
    * visibility order (Edelsbrunner 1989); for other meshes it is a heuristic
    * that, unlike the centroid, accounts for cell size. Ties (cospherical
    * cells) keep the centroid order.
    */
-  void SortPower(const float* spheres, const float* centroids, size_t n, const double eye[3],
+  void SortPower(const double* spheres, const float* centroids, size_t n, const double eye[3],
     const double direction[3], bool perspective, std::vector<uint32_t>& order);
 
 private:

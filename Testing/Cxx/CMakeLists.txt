@@ -14,13 +14,16 @@ add_test(NAME TestReferenceQuadrature COMMAND TestReferenceQuadrature)
 set(ppi_render_tests
   TestSingleTetrahedron.cxx
   TestPartialPreIntegrationImage.cxx
-  TestBaselineRejectsWrongImages.cxx)
+  TestBaselineRejectsWrongImages.cxx
+  TestBadInput.cxx)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 create_test_sourcelist(ppi_render_sources PPIRenderTests.cxx ${ppi_render_tests})
 add_executable(PPIRenderTests ${ppi_render_sources})
 target_link_libraries(PPIRenderTests PRIVATE
   PartialPreIntegration::vtkPartialPreIntegration
   VTK::FiltersGeneral VTK::ImagingCore VTK::ImagingSources VTK::IOImage VTK::RenderingOpenGL2
-  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::RenderingUI)
+  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::RenderingUI VTK::glew
+  OpenGL::OpenGL)
 target_compile_options(PPIRenderTests PRIVATE ${ppi_warnings})
 vtk_module_autoinit(TARGETS PPIRenderTests MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingUI)

@@ -1,0 +1,303 @@
+// Bad input, each case ending in a correct image or a clear error, never a
+// crash, a GL error or a NaN pixel: empty grid, no or missing scalars, NaN and
+// infinite scalars, degenerate and inverted cells, duplicate points, cells
+// other than tetrahedra, coordinates offset by 1e6 with 1e-6 cells, unit
+// distance <= 0, empty and one-node transfer functions, a window resize, two
+// windows, and ReleaseGraphicsResources followed by rendering again.
+#include "ppiTestScenes.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkPartialPreIntegrationMapper.h"
+#include "vtkPartialPreIntegrationReference.h"
+#include "vtk_glew.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace
+{
+int failures = 0;
+int messages = 0; // errors and warnings the mapper reported
+
+void Count(vtkObject*, unsigned long, void*, void*)
+{
+  ++messages;
+}
+
+struct Rig
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkPartialPreIntegrationMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkCallbackCommand> Observer;
+  Rig(int size = 64)
+  {
+    this->Window->SetSize(size, size);
+    this->Window->SetMultiSamples(0);
+    this->Window->OffScreenRenderingOn();
+    this->Window->AddRenderer(this->Renderer);
+    this->Volume->SetMapper(this->Mapper);
+    this->Renderer->AddVolume(this->Volume);
+    this->Observer->SetCallback(Count);
+    this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Observer);
+    this->Mapper->AddObserver(vtkCommand::WarningEvent, this->Observer);
+  }
+};
+
+vtkSmartPointer<vtkVolumeProperty> Property(double unit = 0.5)
+{
+  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkColorTransferFunction> c;
+  c->AddRGBPoint(0, 1, 0.3, 0.1);
+  c->AddRGBPoint(1, 0.1, 0.3, 1);
+  vtkNew<vtkPiecewiseFunction> o;
+  o->AddPoint(0, 0.2);
+  o->AddPoint(1, 0.8);
+  p->SetColor(c);
+  p->SetScalarOpacity(o);
+  p->SetScalarOpacityUnitDistance(unit);
+  return p;
+}
+
+// renders; returns the worst |gpu - exact| (or -1 if no image), checks NaN and GL errors
+double RenderAndCompare(Rig& rig, vtkUnstructuredGrid* grid, vtkVolumeProperty* property,
+  bool& finite, bool& glOk, bool compare = true)
+{
+  rig.Mapper->SetInputData(grid);
+  rig.Volume->SetProperty(property);
+  rig.Renderer->ResetCamera();
+  rig.Renderer->GetActiveCamera()->Azimuth(20);
+  rig.Renderer->GetActiveCamera()->Elevation(15);
+  rig.Renderer->ResetCameraClippingRange();
+  rig.Window->Render();
+  glOk = glGetError() == GL_NO_ERROR;
+  vtkNew<vtkFloatArray> gpu;
+  finite = true;
+  if (!rig.Mapper->GetLastImage(rig.Window, gpu))
+  {
+    return -1;
+  }
+  for (vtkIdType i = 0; i < gpu->GetNumberOfValues(); ++i)
+  {
+    finite = finite && std::isfinite(gpu->GetValue(i));
+  }
+  if (!compare)
+  {
+    return 0;
+  }
+  vtkNew<vtkPartialPreIntegrationReference> reference;
+  vtkNew<vtkFloatArray> exact;
+  const int* size = rig.Window->GetSize();
+  reference->Render(grid, property, rig.Renderer->GetActiveCamera(), size[0], size[1], exact);
+  double worst = 0;
+  for (vtkIdType i = 0; i < gpu->GetNumberOfValues(); ++i)
+  {
+    worst = std::max(worst, std::abs(static_cast<double>(gpu->GetValue(i)) - exact->GetValue(i)));
+  }
+  return worst;
+}
+
+void Expect(bool ok, const std::string& what)
+{
+  if (what.find("error -1.") != std::string::npos)
+  {
+    ok = false; // an expected image is missing
+  }
+  std::printf("%s %s\n", ok ? "ok  " : "FAIL", what.c_str());
+  failures += !ok;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> Cube(double offset = 0, double scale = 1)
+{
+  auto g = ppitest::Wavelet(5);
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble(); // 1e6 + 1e-6 needs double coordinates
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    g->GetPoint(i, p);
+    pts->InsertNextPoint(offset + scale * p[0], offset + scale * p[1], offset + scale * p[2]);
+  }
+  g->SetPoints(pts);
+  vtkDataArray* s = g->GetPointData()->GetScalars();
+  double r[2];
+  s->GetRange(r);
+  vtkNew<vtkDoubleArray> t;
+  t->SetName("t");
+  for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
+  {
+    t->InsertNextValue((s->GetTuple1(i) - r[0]) / (r[1] - r[0]));
+  }
+  g->GetPointData()->SetScalars(t);
+  return g;
+}
+}
+
+int TestBadInput(int, char*[])
+{
+  const double tol = 1.0 / 255.0;
+  bool finite, glOk;
+  {
+    Rig rig;
+    vtkNew<vtkUnstructuredGrid> empty;
+    messages = 0;
+    const double e = RenderAndCompare(rig, empty, Property(), finite, glOk, false);
+    Expect(e < 0 && glOk && messages == 0, "empty grid: nothing drawn, no message, no GL error");
+  }
+  {
+    Rig rig;
+    auto g = Cube();
+    g->GetPointData()->SetScalars(nullptr);
+    g->GetPointData()->RemoveArray("t");
+    messages = 0;
+    RenderAndCompare(rig, g, Property(), finite, glOk, false);
+    Expect(messages == 1 && glOk, "no scalars: one clear error, no GL error");
+    auto h = Cube();
+    rig.Mapper->SetScalarModeToUsePointFieldData();
+    rig.Mapper->SelectScalarArray("missing");
+    messages = 0;
+    RenderAndCompare(rig, h, Property(), finite, glOk, false);
+    Expect(messages == 1 && glOk, "missing named array: one clear error");
+  }
+  {
+    Rig rig;
+    auto g = Cube();
+    vtkDataArray* s = g->GetPointData()->GetScalars();
+    s->SetTuple1(10, std::nan(""));
+    s->SetTuple1(20, HUGE_VAL);
+    s->SetTuple1(30, -HUGE_VAL);
+    messages = 0;
+    const double e = RenderAndCompare(rig, g, Property(), finite, glOk);
+    Expect(finite && glOk && e <= tol && messages == 1,
+      "NaN and +-Inf scalars: a warning, their cells skipped, finite image, error " + std::to_string(e));
+  }
+  {
+    Rig rig;
+    auto g = Cube();
+    // a degenerate cell (repeated point) and an inverted one (two ids swapped)
+    vtkIdType deg[4] = { 0, 1, 1, 2 };
+    g->InsertNextCell(VTK_TETRA, 4, deg);
+    vtkIdType npts;
+    const vtkIdType* ids;
+    g->GetCellPoints(5, npts, ids);
+    vtkIdType inv[4] = { ids[1], ids[0], ids[2], ids[3] };
+    g->InsertNextCell(VTK_TETRA, 4, inv);
+    // a duplicate point, used by a copy of cell 7
+    const vtkIdType dup = g->GetPoints()->InsertNextPoint(g->GetPoint(3));
+    g->GetPointData()->GetScalars()->InsertNextTuple1(g->GetPointData()->GetScalars()->GetTuple1(3));
+    g->GetCellPoints(7, npts, ids);
+    vtkIdType cp[4] = { ids[0] == 3 ? dup : ids[0], ids[1], ids[2], ids[3] };
+    g->InsertNextCell(VTK_TETRA, 4, cp);
+    const double e = RenderAndCompare(rig, g, Property(), finite, glOk);
+    Expect(finite && glOk && e <= tol,
+      "degenerate, inverted and duplicate-point cells: error " + std::to_string(e));
+  }
+  {
+    Rig rig;
+    vtkNew<vtkRTAnalyticSource> src;
+    src->SetWholeExtent(0, 3, 0, 3, 0, 3);
+    src->Update();
+    vtkNew<vtkUnstructuredGrid> hexes; // hexahedra and one wedge
+    vtkNew<vtkPoints> pts;
+    vtkImageData* img = src->GetOutput();
+    for (vtkIdType i = 0; i < img->GetNumberOfPoints(); ++i)
+    {
+      pts->InsertNextPoint(img->GetPoint(i));
+    }
+    hexes->SetPoints(pts);
+    hexes->GetPointData()->SetScalars(img->GetPointData()->GetScalars());
+    for (vtkIdType c = 0; c < img->GetNumberOfCells(); ++c)
+    {
+      vtkCell* cell = img->GetCell(c);
+      const vtkIdType* p = cell->GetPointIds()->GetPointer(0);
+      const vtkIdType hex[8] = { p[0], p[1], p[3], p[2], p[4], p[5], p[7], p[6] };
+      hexes->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+    }
+    auto prop = Property(8.0);
+    prop->GetRGBTransferFunction()->AddRGBPoint(60, 1, 0, 0);
+    prop->GetRGBTransferFunction()->AddRGBPoint(260, 0, 0, 1);
+    prop->GetScalarOpacity()->AddPoint(60, 0.1);
+    prop->GetScalarOpacity()->AddPoint(260, 0.9);
+    messages = 0;
+    const double e = RenderAndCompare(rig, hexes, prop, finite, glOk);
+    Expect(finite && glOk && e <= tol && messages == 1,
+      "hexahedra given straight to the mapper: tetrahedralized with a warning, error " +
+        std::to_string(e));
+  }
+  {
+    Rig rig;
+    const double e = RenderAndCompare(rig, Cube(1e6, 1e-6 * 0.25), Property(1e-6), finite, glOk);
+    Expect(finite && glOk && e <= tol,
+      "coordinates offset by 1e6, cells of 1e-6: error " + std::to_string(e));
+  }
+  {
+    Rig rig;
+    auto p = Property(0.5);
+    p->SetScalarOpacityUnitDistance(0.0);
+    messages = 0;
+    const double e = RenderAndCompare(rig, Cube(), p, finite, glOk, false);
+    Expect(messages == 1 && glOk && e < 0 + 1,
+      "unit distance 0: one clear error (" + std::string(e < 0 ? "no image" : "image kept") + ")");
+  }
+  {
+    Rig rig;
+    auto p = Property();
+    p->GetScalarOpacity()->RemoveAllPoints();
+    messages = 0;
+    RenderAndCompare(rig, Cube(), p, finite, glOk, false);
+    Expect(messages == 0 && glOk, "empty opacity function: transparent, no message");
+    auto q = Property();
+    q->GetScalarOpacity()->RemoveAllPoints();
+    q->GetScalarOpacity()->AddPoint(0.5, 0.4);
+    q->GetRGBTransferFunction()->RemoveAllPoints();
+    q->GetRGBTransferFunction()->AddRGBPoint(0.5, 0.2, 0.8, 0.2);
+    const double e = RenderAndCompare(rig, Cube(), q, finite, glOk);
+    Expect(finite && glOk && e <= tol, "one-node transfer functions: error " + std::to_string(e));
+  }
+  {
+    Rig rig(64);
+    auto g = Cube();
+    auto p = Property();
+    RenderAndCompare(rig, g, p, finite, glOk);
+    rig.Window->SetSize(96, 80);
+    const double e = RenderAndCompare(rig, g, p, finite, glOk);
+    int size[2];
+    rig.Mapper->GetLastImageSize(size);
+    Expect(finite && glOk && e <= tol && size[0] == 96 && size[1] == 80,
+      "window resized mid-run: error " + std::to_string(e));
+  }
+  {
+    Rig a(64), b(72);
+    auto g = Cube();
+    auto p = Property();
+    vtkNew<vtkVolume> second;
+    second->SetMapper(a.Mapper); // one mapper, two windows
+    second->SetProperty(p);
+    b.Renderer->RemoveAllViewProps();
+    b.Renderer->AddVolume(second);
+    double e1 = RenderAndCompare(a, g, p, finite, glOk);
+    b.Renderer->ResetCamera();
+    b.Window->Render();
+    vtkNew<vtkFloatArray> img;
+    const bool got = a.Mapper->GetLastImage(b.Window, img);
+    const double e2 = RenderAndCompare(a, g, p, finite, glOk);
+    Expect(got && finite && glOk && e1 <= tol && e2 <= tol, "one mapper in two windows, alternately");
+  }
+  {
+    Rig rig;
+    auto g = Cube();
+    auto p = Property();
+    RenderAndCompare(rig, g, p, finite, glOk);
+    rig.Mapper->ReleaseGraphicsResources(rig.Window);
+    const double e = RenderAndCompare(rig, g, p, finite, glOk);
+    Expect(finite && glOk && e <= tol,
+      "ReleaseGraphicsResources, then rendering again: error " + std::to_string(e));
+  }
+  std::printf("%d failures\n", failures);
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,104 @@
+"""Issue 6: 200 random small meshes, transfer functions, cameras (some inside the
+mesh, some parallel), modes and conventions. Each render must report no error
+(the mapper reports any OpenGL error), give no NaN/Inf pixel, and agree with
+the exact reference within 1/255 (the bound for Delaunay meshes, which the
+power-distance sort orders exactly) on every pixel both cover. Pixels that
+only one covers are sub-pixel silhouette ties (rasterisation in float against
+exact intersection in double); with infinite attenuation they are not small,
+so they are counted instead: at most 1% of the covered pixels, 2 at least.
+Usage: TestFuzz.py [COUNT] [SEED] [CASE]"""
+import sys
+
+import numpy as np
+import vtk
+
+import ppi_scenes as S
+
+count = int(sys.argv[1]) if len(sys.argv) > 1 else 200
+seed = int(sys.argv[2]) if len(sys.argv) > 2 else 2026
+only = int(sys.argv[3]) if len(sys.argv) > 3 else None  # rerun one case
+W = H = 40
+errors = []
+mapper = S.vtkPartialPreIntegrationMapper()
+mapper.AddObserver(vtk.vtkCommand.ErrorEvent, lambda *a: errors.append(1))
+window = vtk.vtkRenderWindow()
+window.SetSize(W, H)
+window.SetMultiSamples(0)
+window.OffScreenRenderingOn()
+renderer = vtk.vtkRenderer()
+window.AddRenderer(renderer)
+volume = vtk.vtkVolume()
+volume.SetMapper(mapper)
+renderer.AddVolume(volume)
+reference = S.vtkPartialPreIntegrationReference()
+worst, failures = 0.0, 0
+for k in range(count) if only is None else [only]:
+    rng = np.random.default_rng(seed * 1000 + k)
+    grid = S.random_mesh(n_points=int(rng.integers(6, 40)), seed=int(rng.integers(1 << 30)),
+                         scale=float(10 ** rng.uniform(-2, 2)))
+    prop = vtk.vtkVolumeProperty()
+    color = vtk.vtkColorTransferFunction()
+    opacity = vtk.vtkPiecewiseFunction()
+    for x in np.sort(rng.uniform(0, 1, int(rng.integers(1, 6)))):
+        color.AddRGBPoint(x, *rng.uniform(0, 1, 3))
+    for x in np.sort(rng.uniform(0, 1, int(rng.integers(1, 6)))):
+        opacity.AddPoint(x, float(rng.choice([rng.uniform(0, 1), 1.0, 0.0])))
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    bounds = grid.GetBounds()
+    size = bounds[1] - bounds[0]
+    prop.SetScalarOpacityUnitDistance(float(size * 10 ** rng.uniform(-1.5, 1)))
+    mode, conv = int(rng.choice([1, 2])), int(rng.integers(0, 2))
+    mapper.SetIntegrationMode(mode)
+    mapper.SetAttenuationConvention(conv)
+    reference.SetAttenuationConvention(conv)
+    mapper.SetInputData(grid)
+    volume.SetProperty(prop)
+    cam = renderer.GetActiveCamera()
+    cam.SetParallelProjection(bool(rng.random() < 0.3))
+    cam.SetPosition(0, 0, 1)
+    cam.SetFocalPoint(0, 0, 0)
+    cam.SetViewUp(0, 1, 0)
+    renderer.ResetCamera()
+    cam.Azimuth(float(rng.uniform(0, 360)))
+    cam.Elevation(float(rng.uniform(-80, 80)))
+    cam.OrthogonalizeViewUp()
+    inside = not cam.GetParallelProjection() and rng.random() < 0.25
+    if inside:
+        cam.SetPosition(*[0.5 * (bounds[2 * i] + bounds[2 * i + 1]) + 0.1 * size * rng.uniform(-1, 1) for i in range(3)])
+    else:
+        cam.Dolly(float(rng.uniform(0.7, 2.0)))
+    renderer.ResetCameraClippingRange()
+    before = len(errors)
+    window.Render()
+    arr = vtk.vtkFloatArray()
+    ok_img = mapper.GetLastImage(window, arr)
+    img = S.vtk_to_numpy(arr).reshape(H, W, 4) if ok_img else np.zeros((H, W, 4))
+    out = vtk.vtkFloatArray()
+    reference.Render(grid, prop, cam, W, H, out)
+    exact = S.vtk_to_numpy(out).reshape(H, W, 4)
+    finite = bool(np.isfinite(img).all())
+    both = (img[..., 3] > 0) & (exact[..., 3] > 0)
+    ties = int(((img[..., 3] > 0) != (exact[..., 3] > 0)).sum())
+    err = float(np.abs(img - exact).max(axis=2)[both].max(initial=0.0)) if finite else float("inf")
+    worst = max(worst, err)
+    bad = len(errors) > before or not finite or err > 1 / 255.0 or ties > max(2, 0.01 * both.sum())
+    if only is not None:
+        d = np.abs(img - exact).max(axis=2)
+        print("  pixels off by > 1/255:", int((d > 1/255).sum()), "covered", int((exact[..., 3] > 0).sum()), "gpu covered", int((img[..., 3] > 0).sum()))
+        for idx in np.argsort(d.ravel())[::-1][:6]:
+            j, i = divmod(int(idx), W)
+            print("  pixel", j, i, "gpu", img[j, i], "exact", exact[j, i])
+        mapper.SetDepthSortMode(0)
+        window.Render()
+        mapper.GetLastImage(window, arr)
+        print("  centroid sort error", float(np.abs(S.vtk_to_numpy(arr).reshape(H, W, 4) - exact).max()))
+        mapper.SetDepthSortMode(1)
+    if bad:
+        failures += 1
+        print("FAIL case %d: %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (
+            k, grid.GetNumberOfCells(), mode, conv, "parallel" if cam.GetParallelProjection() else "perspective",
+            ", camera inside" if inside else "", err, ties, len(errors) - before, finite))
+print("%d random scenes: worst error %.3g (bound %.3g)" % (count, worst, 1 / 255.0))
+print("%d passed, %d failed" % (count - failures, failures))
+sys.exit(1 if failures else 0)
