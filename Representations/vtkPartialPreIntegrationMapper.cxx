@@ -123,6 +123,9 @@ public:
   std::vector<float> CellScalars;    // per drawn cell, when cell data
   std::vector<float> Centroids;      // xyz per drawn cell
   std::vector<double> Spheres;       // circumcentre xyz, |c|^2 - r^2 per drawn cell
+  std::vector<float> Planes;         // barycentric half-spaces, 16 per drawn cell (topological sort)
+  std::vector<int32_t> Neighbors;    // 4 per drawn cell, built on demand
+  std::vector<uint32_t> PowerOrder;
   std::vector<vtkIdType> CellIds;    // input cell id per drawn cell
   std::vector<uint32_t> Order;       // drawn cells, back to front
   ppi::DepthSorter Sorter;
@@ -211,8 +214,8 @@ void vtkPartialPreIntegrationMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AttenuationConvention: "
      << (this->AttenuationConvention == LINEAR ? "Linear" : "Logarithmic") << "\n";
   os << indent << "PsiTableSize: " << this->PsiTableSize << "\n";
-  os << indent << "DepthSortMode: " << (this->DepthSortMode == CENTROID ? "Centroid" : "PowerDistance")
-     << "\n";
+  const char* sorts[] = { "Centroid", "PowerDistance", "Topological" };
+  os << indent << "DepthSortMode: " << sorts[this->DepthSortMode] << "\n";
   os << indent << "TransferFunctionSize: " << this->TransferFunctionSize << "\n";
   os << indent << "GPUMemoryBytes: " << this->GPUMemoryBytes << "\n";
   os << indent << "NumberOfCellsRendered: " << this->NumberOfCellsRendered << "\n";
@@ -373,6 +376,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     I.Tets.clear();
     I.Centroids.clear();
     I.Spheres.clear();
+    I.Planes.clear();
+    I.Neighbors.clear();
     I.CellIds.clear();
     vtkIdType skipped = 0;
     const vtkIdType nc = input->GetNumberOfCells();
@@ -448,6 +453,37 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
           power += p0 * (p0 + 2.0 * cc[j]);
         }
         I.Spheres.push_back(power);
+      }
+      // barycentric half-spaces (re-centred): rows of the inverse edge matrix
+      {
+        const double c0[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
+          e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
+        const double c1[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
+          e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
+        const double c2[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
+          e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+        const double* rows[3] = { c0, c1, c2 };
+        double g[4][4];
+        for (int k = 1; k < 4; ++k)
+        {
+          g[k][3] = 0;
+          for (int j = 0; j < 3; ++j)
+          {
+            g[k][j] = rows[k - 1][j] / det;
+            g[k][3] -= g[k][j] * (q[0][j] - I.Center[j]);
+          }
+        }
+        for (int j = 0; j < 4; ++j)
+        {
+          g[0][j] = (j == 3 ? 1.0 : 0.0) - g[1][j] - g[2][j] - g[3][j];
+        }
+        for (int k = 0; k < 4; ++k)
+        {
+          for (int j = 0; j < 4; ++j)
+          {
+            I.Planes.push_back(static_cast<float>(g[k][j]));
+          }
+        }
       }
       I.CellIds.push_back(c);
     }
@@ -655,7 +691,19 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     eyeMC[c] /= eyeMC[3];
   }
   const size_t ncells = I.Tets.size() / 4;
-  if (this->DepthSortMode == POWER_DISTANCE)
+  this->LastSortCycles = 0;
+  if (this->DepthSortMode == TOPOLOGICAL)
+  {
+    if (I.Neighbors.size() != I.Tets.size())
+    {
+      ppi::TetNeighbors(I.Tets.data(), ncells, I.Neighbors);
+    }
+    I.Sorter.SortPower(
+      I.Spheres.data(), I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.PowerOrder);
+    this->LastSortCycles = static_cast<vtkIdType>(I.Sorter.SortTopological(I.Planes.data(),
+      I.Neighbors.data(), ncells, eyeMC, dirMC, perspective, I.PowerOrder, I.Order));
+  }
+  else if (this->DepthSortMode == POWER_DISTANCE)
   {
     I.Sorter.SortPower(I.Spheres.data(), I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
   }

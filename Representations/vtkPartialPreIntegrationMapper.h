@@ -48,6 +48,7 @@ public:
   {
     CENTROID = 0,       ///< distance of the cell centre (VTK's vtkCellCenterDepthSort)
     POWER_DISTANCE = 1, ///< power distance of the circumsphere: exact for Delaunay meshes
+    TOPOLOGICAL = 2,    ///< face adjacency (MPVO), power distance between: exact for convex meshes
   };
 
   enum AttenuationConventions
@@ -88,16 +89,24 @@ public:
 
   ///@{
   /**
-   * How cells are ordered back to front each frame (an LSD radix sort on
-   * 32-bit keys either way). POWER_DISTANCE (default) sorts by
+   * How cells are ordered back to front each frame. TOPOLOGICAL (default, see
+   * below) refines POWER_DISTANCE, which sorts (an LSD radix sort on 32-bit keys) by
    * |c - eye|^2 - r^2 of each cell's circumsphere, a correct visibility order
    * for Delaunay meshes (Edelsbrunner 1989) that also accounts for cell size;
    * CENTROID sorts by the distance of the cell centre, as VTK does.
+   * TOPOLOGICAL draws a cell only after every neighbour behind it through a
+   * shared face (MPVO, Williams 1992), taking the power-distance order where
+   * adjacency says nothing (ties, disconnected or non-convex parts): exact for
+   * convex meshes with an acyclic order, Delaunay with cospherical cells
+   * included; it costs a heap-ordered pass per frame (n log n).
    */
-  vtkSetClampMacro(DepthSortMode, int, CENTROID, POWER_DISTANCE);
+  vtkSetClampMacro(DepthSortMode, int, CENTROID, TOPOLOGICAL);
   vtkGetMacro(DepthSortMode, int);
   void SetDepthSortModeToCentroid() { this->SetDepthSortMode(CENTROID); }
   void SetDepthSortModeToPowerDistance() { this->SetDepthSortMode(POWER_DISTANCE); }
+  void SetDepthSortModeToTopological() { this->SetDepthSortMode(TOPOLOGICAL); }
+  /// Cycles the last TOPOLOGICAL sort had to break (0: the order is exact).
+  vtkGetMacro(LastSortCycles, vtkIdType);
   ///@}
 
   ///@{
@@ -183,7 +192,8 @@ protected:
 
   int IntegrationMode = PARTIAL_PRE_INTEGRATION;
   bool SplitAtTransferFunctionNodes = true;
-  int DepthSortMode = POWER_DISTANCE;
+  int DepthSortMode = TOPOLOGICAL;
+  vtkIdType LastSortCycles = 0;
   int AttenuationConvention = LINEAR;
   bool LastRenderSplit = false;
   bool LastRenderConstantAttenuation = false;

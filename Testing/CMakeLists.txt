@@ -16,4 +16,5 @@ ppi_add_python_test(TestExactWhereNeeded TestExactWhereNeeded.py)
 add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/bench.py"
   --quick --no-scaling --frames 1 --out "${CMAKE_BINARY_DIR}/bench-quick")
 set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABELS "render;python;bench")
+ppi_add_python_test(TestFuzz TestFuzz.py 200)
 ppi_add_python_test(TestOpaqueGeometry TestOpaqueGeometry.py "${CMAKE_BINARY_DIR}/Testing/Temporary")

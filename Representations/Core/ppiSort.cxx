@@ -1,6 +1,9 @@
 #include "ppiSort.h"
 
+#include <algorithm>
+#include <array>
 #include <cstring>
+#include <functional>
 
 namespace ppi
 {
@@ -105,5 +108,135 @@ void DepthSorter::RadixSort(std::vector<uint32_t>& order)
   {
     std::memcpy(order.data(), vals, n * sizeof(uint32_t));
   }
+}
+}
+
+namespace ppi
+{
+void TetNeighbors(const uint32_t* tets, size_t n, std::vector<int32_t>& neighbors)
+{
+  struct Face
+  {
+    std::array<uint32_t, 3> Ids;
+    uint32_t Slot; // 4 * cell + face
+    bool operator<(const Face& o) const { return this->Ids < o.Ids; }
+  };
+  std::vector<Face> faces(4 * n);
+  for (size_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      Face& f = faces[4 * c + k];
+      for (int j = 0, m = 0; j < 4; ++j)
+      {
+        if (j != k)
+        {
+          f.Ids[m++] = tets[4 * c + j];
+        }
+      }
+      std::sort(f.Ids.begin(), f.Ids.end());
+      f.Slot = static_cast<uint32_t>(4 * c + k);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  neighbors.assign(4 * n, -1);
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].Ids == faces[i].Ids)
+    {
+      ++j;
+    }
+    if (j - i == 2)
+    {
+      neighbors[faces[i].Slot] = static_cast<int32_t>(faces[i + 1].Slot / 4);
+      neighbors[faces[i + 1].Slot] = static_cast<int32_t>(faces[i].Slot / 4);
+    }
+    i = j;
+  }
+}
+
+size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbors, size_t n,
+  const double eye[3], const double direction[3], bool perspective,
+  const std::vector<uint32_t>& priority, std::vector<uint32_t>& order)
+{
+  this->Rank.resize(n);
+  for (size_t r = 0; r < n; ++r)
+  {
+    this->Rank[priority[r]] = static_cast<uint32_t>(r);
+  }
+  // edges: cell -> the neighbours in front of it (the eye is outside their shared face)
+  this->InDegree.assign(n, 0);
+  this->Behind.assign(n, 0);
+  for (size_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const int32_t nb = neighbors[4 * c + k];
+      if (nb < 0)
+      {
+        continue;
+      }
+      const float* g = planes + 16 * c + 4 * k;
+      const double side = perspective
+        ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
+        : -(g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
+      if (side < 0)
+      {
+        this->Behind[c] |= static_cast<uint8_t>(1u << k);
+        ++this->InDegree[nb];
+      }
+    }
+  }
+  // Kahn's algorithm, the free cell first in priority order first
+  order.clear();
+  order.reserve(n);
+  this->Heap.clear();
+  auto later = [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; };
+  for (size_t c = 0; c < n; ++c)
+  {
+    if (this->InDegree[c] == 0)
+    {
+      this->Heap.push_back(static_cast<uint32_t>(c));
+    }
+  }
+  std::make_heap(this->Heap.begin(), this->Heap.end(), later);
+  size_t cycles = 0, scan = 0;
+  while (order.size() < n)
+  {
+    if (this->Heap.empty())
+    {
+      // a cycle (or a face-sharing inconsistency): release the farthest cell left
+      while (this->InDegree[priority[scan]] < 0)
+      {
+        ++scan;
+      }
+      this->InDegree[priority[scan]] = 0;
+      this->Heap.push_back(priority[scan]);
+      ++cycles;
+    }
+    std::pop_heap(this->Heap.begin(), this->Heap.end(), later);
+    const uint32_t c = this->Heap.back();
+    this->Heap.pop_back();
+    if (this->InDegree[c] < 0)
+    {
+      continue; // released by a cycle break and reached again
+    }
+    this->InDegree[c] = -1; // done
+    order.push_back(c);
+    for (int k = 0; k < 4; ++k)
+    {
+      if (this->Behind[c] & (1u << k))
+      {
+        const int32_t nb = neighbors[4 * c + k];
+        if (this->InDegree[nb] > 0 && --this->InDegree[nb] == 0)
+        {
+          this->Heap.push_back(static_cast<uint32_t>(nb));
+          std::push_heap(this->Heap.begin(), this->Heap.end(), later);
+        }
+      }
+    }
+  }
+  return cycles;
 }
 }

@@ -6,7 +6,7 @@ power-distance sort orders exactly) on every pixel both cover. Pixels that
 only one covers are sub-pixel silhouette ties (rasterisation in float against
 exact intersection in double); with infinite attenuation they are not small,
 so they are counted instead: at most 1% of the covered pixels, 2 at least.
-Usage: TestFuzz.py [COUNT] [SEED] [CASE]"""
+Usage: TestFuzz.py [COUNT] [SEED] [CASE] [SORT MODE, default 2 = topological]"""
 import sys
 
 import numpy as np
@@ -20,6 +20,7 @@ only = int(sys.argv[3]) if len(sys.argv) > 3 else None  # rerun one case
 W = H = 40
 errors = []
 mapper = S.vtkPartialPreIntegrationMapper()
+mapper.SetDepthSortMode(int(sys.argv[4]) if len(sys.argv) > 4 else 2)
 mapper.AddObserver(vtk.vtkCommand.ErrorEvent, lambda *a: errors.append(1))
 window = vtk.vtkRenderWindow()
 window.SetSize(W, H)
@@ -89,11 +90,13 @@ for k in range(count) if only is None else [only]:
         for idx in np.argsort(d.ravel())[::-1][:6]:
             j, i = divmod(int(idx), W)
             print("  pixel", j, i, "gpu", img[j, i], "exact", exact[j, i])
-        mapper.SetDepthSortMode(0)
-        window.Render()
-        mapper.GetLastImage(window, arr)
-        print("  centroid sort error", float(np.abs(S.vtk_to_numpy(arr).reshape(H, W, 4) - exact).max()))
-        mapper.SetDepthSortMode(1)
+        sort_mode = mapper.GetDepthSortMode()
+        for other in (0, 1, 2):
+            mapper.SetDepthSortMode(other)
+            window.Render()
+            mapper.GetLastImage(window, arr)
+            print("  sort mode %d error %.4g" % (other, float(np.abs(S.vtk_to_numpy(arr).reshape(H, W, 4) - exact).max())))
+        mapper.SetDepthSortMode(sort_mode)
     if bad:
         failures += 1
         print("FAIL case %d: %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (

@@ -153,7 +153,7 @@ def scenes(data, quick):
 
 
 # ---------------------------------------------------------------- renderers
-def ours(mode, table=512, split=True, sort=1):
+def ours(mode, table=512, split=True, sort=2):
     def make():
         m = S.vtkPartialPreIntegrationMapper()
         m.SetIntegrationMode(mode)
@@ -181,7 +181,8 @@ def renderer_list(quick):
          ("ours exact", {"mode": "exact"}, ours(2)),
          ("ours average", {"mode": "average"}, ours(0)),
          ("ours partial, no split", {"mode": "partial", "split": False}, ours(1, split=False)),
-         ("ours partial, centroid sort", {"mode": "partial", "sort": "centroid"}, ours(1, sort=0))]
+         ("ours partial, centroid sort", {"mode": "partial", "sort": "centroid"}, ours(1, sort=0)),
+         ("ours partial, power sort", {"mode": "partial", "sort": "power"}, ours(1, sort=1))]
     for n in (64, 128, 256, 1024):
         r.append(("ours partial table %d" % n, {"mode": "partial", "table": n}, ours(1, table=n)))
     r.append(("VTK projected tetrahedra", {}, vtk_pt))
@@ -380,7 +381,7 @@ def quick_facts(results):
         for r in scene["renderers"]:
             t = r["options"].get("table", 512 if r["options"].get("mode") == "partial" else None)
             if r["renderer"].startswith("ours") and r["options"].get("mode") == "partial" and t and t >= 512 \
-                    and r["options"].get("split", True) and r["options"].get("sort") != "centroid":
+                    and r["options"].get("split", True) and r["options"].get("sort") is None:
                 if r["error_float_rgba"]["max"] > 1 / 255.0:
                     failures.append("%s: %s error %.4f > 1/255" % (scene["name"], r["renderer"], r["error_float_rgba"]["max"]))
     return failures
