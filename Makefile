@@ -11,7 +11,7 @@ APT_PACKAGES := paraview paraview-dev python3-paraview mpi-default-dev libutfcpp
   libegl-dev libgl1-mesa-dri xvfb xauth cmake ninja-build g++ python3-numpy python3-matplotlib
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test demo bench bench-quick clean
+.PHONY: all deps build test test-sanitize demo bench bench-quick clean
 
 all: build
 
@@ -32,6 +32,17 @@ build: deps $(BUILD)/build.ninja
 
 test: build
 	cd $(BUILD) && $(XVFB) ctest --output-on-failure
+	$(MAKE) test-sanitize
+
+# The suite again in an AddressSanitizer + UndefinedBehaviorSanitizer build:
+# the VTK-free core tests and the C++ rendering tests (Mesa's own leaks are
+# not ours: leak detection is off; any ASan/UBSan report fails the test).
+SAN_ENV := ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+test-sanitize: deps
+	cmake -S . -B $(BUILD)-sanitize -G Ninja -DPython3_EXECUTABLE=$(PYTHON) -DPPI_SANITIZE=ON \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPPI_WITH_PARAVIEW=OFF $(CMAKE_ARGS)
+	cmake --build $(BUILD)-sanitize --target TestPsiCore TestReferenceQuadrature PPIRenderTests
+	cd $(BUILD)-sanitize && $(SAN_ENV) $(XVFB) ctest --output-on-failure -L "core|render" -LE python
 
 demo: build
 	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \

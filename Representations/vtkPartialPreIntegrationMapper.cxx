@@ -7,6 +7,8 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkFloatArray.h"
@@ -141,6 +143,8 @@ public:
   vtkDataArray* ScalarArray = nullptr;
   vtkMTimeType MapperTime = 0;
   vtkMTimeType TransferFunctionTime = 0;
+  double UnitDistance = -1;
+  int Channels = 0;
   vtkVolumeProperty* Property = nullptr;
   int Convention = -1;
   ppi::TransferFunction TF;      // what the GPU integrates (and the reference)
@@ -546,8 +550,20 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   }
 
   // 2. Transfer function: what the GPU integrates, rebuilt only when changed.
-  const vtkMTimeType tfTime = property->GetMTime();
+  // (the functions' own times and the unit distance: a vtkVolumeProperty's
+  // MTime also moves whenever another volume starts using it)
+  vtkMTimeType tfTime = 0;
+  for (vtkObject* f : { static_cast<vtkObject*>(property->GetRGBTransferFunction(0)),
+         static_cast<vtkObject*>(property->GetScalarOpacity(0)),
+         static_cast<vtkObject*>(property->GetColorChannels(0) == 1 ? property->GetGrayTransferFunction(0)
+                                                                    : nullptr) })
+  {
+    tfTime = std::max(tfTime, f ? f->GetMTime() : 0);
+  }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  const int channels = property->GetColorChannels(0);
   const bool tfChanged = I.Property != property || I.TransferFunctionTime != tfTime ||
+    I.UnitDistance != unitDistance || I.Channels != channels ||
     I.Convention != this->AttenuationConvention || scalarsChanged || I.Context != win ||
     I.TransferFunctionSamples != this->TransferFunctionSize;
   if (tfChanged)
@@ -629,6 +645,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     I.TransferFunctionDomain[1] = hi;
     I.TransferFunctionSamples = this->TransferFunctionSize;
     I.TransferFunctionTime = tfTime;
+    I.UnitDistance = unitDistance;
+    I.Channels = channels;
     I.Property = property;
     I.Convention = this->AttenuationConvention;
     ++this->TransferFunctionUploadCount;

@@ -18,3 +18,5 @@ add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE
 set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABELS "render;python;bench")
 ppi_add_python_test(TestFuzz TestFuzz.py 200)
 ppi_add_python_test(TestOpaqueGeometry TestOpaqueGeometry.py "${CMAKE_BINARY_DIR}/Testing/Temporary")
+ppi_add_python_test(TestCameraInside TestCameraInside.py)
+ppi_add_python_test(TestChangingData TestChangingData.py)

@@ -4,11 +4,13 @@ target_link_libraries(TestPsiCore PRIVATE PPICore)
 target_compile_options(TestPsiCore PRIVATE ${ppi_warnings})
 add_test(NAME TestPsiCore
   COMMAND TestPsiCore "${PPI_PSI_DIR}/psi_vectors.csv" "${PPI_PSI_DIR}/segment_vectors.csv")
+set_tests_properties(TestPsiCore PROPERTIES LABELS "core")
 
 add_executable(TestReferenceQuadrature TestReferenceQuadrature.cxx)
 target_link_libraries(TestReferenceQuadrature PRIVATE PPICore)
 target_compile_options(TestReferenceQuadrature PRIVATE ${ppi_warnings})
 add_test(NAME TestReferenceQuadrature COMMAND TestReferenceQuadrature)
+set_tests_properties(TestReferenceQuadrature PROPERTIES LABELS "core")
 
 # Rendering tests: one driver, one ctest each (need an OpenGL context: xvfb-run).
 set(ppi_render_tests
