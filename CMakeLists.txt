@@ -26,6 +26,9 @@ endif ()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 if (PPI_WITH_PARAVIEW)
   find_package(ParaView REQUIRED COMPONENTS RemotingViews)
+elseif (NOT VTK_DIR AND EXISTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
+  # the VTK-only build: ParaView's bundled VTK 9.2 (Debian 12)
+  set(VTK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk" CACHE PATH "VTK config")
 endif ()
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonMath RenderingCore RenderingVolume RenderingVolumeOpenGL2
