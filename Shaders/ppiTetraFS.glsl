@@ -14,14 +14,19 @@
 //   PPI_CELL_SCALARS   one scalar per cell: constant colour and attenuation
 //   PPI_OPAQUE_DEPTH   stop segments at the opaque geometry's depth
 // Output is premultiplied RGBA for back-to-front "over" blending.
+// Along this fragment's ray x(t) = o + t d each quantity is A + t B, one part
+// constant over the cell, the other interpolated over the face (see the
+// geometry shader).
 in vec3 positionVC;
-flat in mat4 barycentric;  // columns: the half-spaces beta_k(x) = dot(xyz, x) + w
-flat in vec4 scalarPlane;  // s(x) = dot(xyz, x) + w
-flat in mat4 cornerValues; // columns: rgb, tau at the corners
+flat in mat4 barycentric;
+flat in vec4 cellBary;
+flat in vec4 cellValue;
+in vec4 faceValue;
+flat in vec2 cellScalarNear;
+in vec2 faceScalarNear;
 flat in ivec2 nodeRange;   // the nodes strictly inside this cell's scalar range
 
 uniform vec3 eyeVC;        // perspective: the eye; parallel: the direction of view
-uniform vec4 nearPlaneVC;  // inside where dot(xyz, x) + w >= 0
 #if PPI_MODE == 1
 uniform sampler2D psiTexture;
 uniform vec2 psiMap;                        // texture coordinate = u * x + y
@@ -40,24 +45,6 @@ uniform sampler2D opaqueDepthTexture;       // window depth of opaque geometry, 
 uniform vec2 viewportScale;                 // 2 / viewport size
 uniform mat4 DCVCMatrix;                    // clip to view (inverse projection)
 #endif
-
-void clipHalfSpace(vec4 plane, vec3 o, vec3 d, inout float tIn, inout float tOut)
-{
-  float A = dot(plane.xyz, o) + plane.w;
-  float B = dot(plane.xyz, d);
-  if (B > 0.0)
-  {
-    tIn = max(tIn, -A / B);
-  }
-  else if (B < 0.0)
-  {
-    tOut = min(tOut, -A / B);
-  }
-  else if (A < 0.0)
-  {
-    tOut = -3.0e38;
-  }
-}
 
 float nodePosition(int i)
 {
@@ -221,19 +208,36 @@ void main()
 #ifdef PPI_PERSPECTIVE
   vec3 o = eyeVC;
   vec3 d = positionVC - eyeVC;
+  vec4 A = cellBary;
+  vec4 B = vec4(d, 0.0) * barycentric;
+  vec4 valueA = cellValue;
+  vec4 valueB = faceValue;
+  vec2 scalarNearA = cellScalarNear;
+  vec2 scalarNearB = faceScalarNear;
 #else
   vec3 o = positionVC;
   vec3 d = eyeVC;
-#endif
-  // beta_k along the ray: A_k + t B_k; the cell is where all are >= 0
   vec4 A = vec4(o, 1.0) * barycentric;
-  vec4 B = vec4(d, 0.0) * barycentric;
+  vec4 B = cellBary;
+  vec4 valueA = faceValue;
+  vec4 valueB = cellValue;
+  vec2 scalarNearA = faceScalarNear;
+  vec2 scalarNearB = cellScalarNear;
+#endif
+  // the cell is where all beta_k = A_k + t B_k >= 0, the view where the near plane's is
   vec4 t = -A / B;
   vec4 entering = mix(vec4(-3.0e38), t, greaterThan(B, vec4(0.0)));
   vec4 leaving = mix(vec4(3.0e38), t, lessThan(B, vec4(0.0)));
   float tIn = max(max(entering.x, entering.y), max(entering.z, entering.w));
   float tOut = min(min(leaving.x, leaving.y), min(leaving.z, leaving.w));
-  clipHalfSpace(nearPlaneVC, o, d, tIn, tOut);
+  if (scalarNearB.y > 0.0)
+  {
+    tIn = max(tIn, -scalarNearA.y / scalarNearB.y);
+  }
+  else if (scalarNearB.y < 0.0)
+  {
+    tOut = min(tOut, -scalarNearA.y / scalarNearB.y);
+  }
 #ifdef PPI_OPAQUE_DEPTH
   {
     // the opaque surface seen through this pixel, in view coordinates
@@ -257,15 +261,15 @@ void main()
   }
   float D = (tOut - tIn) * length(d);
 #ifdef PPI_CELL_SCALARS
-  vec4 value = cornerValues[0];
+  vec4 value = valueA + tIn * valueB;
   float zeta = exp(-value.a * D);
   gl_FragData[0] = vec4(value.rgb * (1.0 - zeta), 1.0 - zeta);
 #else
   if (nodeRange.x < nodeRange.y)
   {
     // nodes cut this cell: the function is not linear over it
-    float sF = dot(scalarPlane.xyz, o + tIn * d) + scalarPlane.w;
-    float sB = dot(scalarPlane.xyz, o + tOut * d) + scalarPlane.w;
+    float sF = scalarNearA.x + tIn * scalarNearB.x;
+    float sB = scalarNearA.x + tOut * scalarNearB.x;
 #ifdef PPI_SPLIT
     // pieces between consecutive nodes, front to back
     int upper = upperBound(sF, nodeRange.x, nodeRange.y);
@@ -306,6 +310,6 @@ void main()
     return;
   }
   // no node inside the cell: colour and attenuation are linear over it
-  gl_FragData[0] = integrate(cornerValues * (A + tIn * B), cornerValues * (A + tOut * B), D);
+  gl_FragData[0] = integrate(valueA + tIn * valueB, valueA + tOut * valueB, D);
 #endif
 }

@@ -19,11 +19,26 @@ uniform int nodeCount;
 uniform mat4 MCVCMatrix; // model (re-centred) to view
 uniform mat4 VCDCMatrix; // view to clip
 uniform vec3 eyeVC;      // perspective: the eye; parallel: the direction of view
+uniform vec4 nearPlaneVC; // inside where dot(xyz, x) + w >= 0
 
+// Along the ray x(t) = o + t d of a fragment (perspective: o = eye, d = x - eye;
+// parallel: o = x, d = the direction of view), every quantity below is
+// A + t B. One of A and B is the same for the whole cell, the other is linear
+// in the point x on the face, so it interpolates exactly: the fragment shader
+// gets both without any per-fragment matrix work.
+//   cell*: the part that is constant over the cell (flat)
+//   face*: the part that varies linearly over the face (interpolated)
+// (perspective: cell = A, face = B; parallel: cell = B, face = A)
+// The barycentric half-spaces themselves stay per-fragment work: an
+// interpolated B_k per plane would describe a slightly different ray for each
+// plane, which costs accuracy where D -> 0 at silhouettes.
 out vec3 positionVC;
-flat out mat4 barycentric;  // columns: the half-spaces beta_k(x) = dot(xyz, x) + w
-flat out vec4 scalarPlane;  // s(x) = dot(xyz, x) + w
-flat out mat4 cornerValues; // columns: rgb, tau of the transfer function at the corners
+flat out mat4 barycentric;  // columns: beta_k(x) = dot(xyz, x) + w
+flat out vec4 cellBary;     // the half-spaces' cell part
+flat out vec4 cellValue;    // rgb, tau (valid where no node cuts the cell)
+out vec4 faceValue;
+flat out vec2 cellScalarNear; // the scalar and the near plane
+out vec2 faceScalarNear;
 flat out ivec2 nodeRange;   // the nodes strictly inside the cell's scalar range
 
 // index of the first node with position > s (nodeCount if none)
@@ -137,6 +152,20 @@ void main()
   ivec2 inside = ivec2(upperBound(lo), lowerBound(hi));
 #endif
   mat4 bary = mat4(B[0], B[1], B[2], B[3]);
+  mat4 scalarNear = mat4(S, nearPlaneVC, vec4(0.0), vec4(0.0));
+#ifdef PPI_PERSPECTIVE
+  // A: at the eye, for the whole cell
+  vec4 eye4 = vec4(eyeVC, 1.0);
+  vec4 baryA = eye4 * bary;
+  vec4 valueA = values * baryA;
+  vec2 scalarNearA = (eye4 * scalarNear).xy;
+#else
+  // B: along the direction of view, for the whole cell
+  vec4 dir4 = vec4(eyeVC, 0.0);
+  vec4 baryB = dir4 * bary;
+  vec4 valueB = values * baryB;
+  vec2 scalarNearB = (dir4 * scalarNear).xy;
+#endif
   for (int k = 0; k < 4; ++k)
   {
 #ifdef PPI_PERSPECTIVE
@@ -152,9 +181,23 @@ void main()
     {
       vec3 corner = v[(k + c) % 4];
       positionVC = corner;
+#ifdef PPI_PERSPECTIVE
+      vec4 d4 = vec4(corner - eyeVC, 0.0);
       barycentric = bary;
-      scalarPlane = S;
-      cornerValues = values;
+      cellBary = baryA;
+      cellValue = valueA;
+      faceValue = values * (d4 * bary);
+      cellScalarNear = scalarNearA;
+      faceScalarNear = (d4 * scalarNear).xy;
+#else
+      vec4 o4 = vec4(corner, 1.0);
+      barycentric = bary;
+      cellBary = baryB;
+      cellValue = valueB;
+      faceValue = values * (o4 * bary);
+      cellScalarNear = scalarNearB;
+      faceScalarNear = (o4 * scalarNear).xy;
+#endif
       nodeRange = inside;
       gl_Position = VCDCMatrix * vec4(corner, 1.0);
       EmitVertex();
