@@ -53,6 +53,9 @@ target_include_directories(PPICore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/Representations/Core>")
 install(TARGETS PPICore EXPORT PartialPreIntegration ARCHIVE DESTINATION lib)
 
+# GL redirect for OSMesa contexts in a GLVND process (headless rendering).
+add_subdirectory(Representations/GLRedirect)
+
 # The VTK module and its Python package `partialpreintegration`.
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_SOURCE_DIR}/Representations/vtk.module"

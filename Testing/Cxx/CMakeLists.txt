@@ -17,6 +17,7 @@ set(ppi_render_tests
   TestBaselineRejectsWrongImages.cxx)
 create_test_sourcelist(ppi_render_sources PPIRenderTests.cxx ${ppi_render_tests})
 add_executable(PPIRenderTests ${ppi_render_sources})
+ppi_link_gl_redirect(PPIRenderTests) # first: lets PPI_CONTEXT=osmesa work
 target_link_libraries(PPIRenderTests PRIVATE
   PartialPreIntegration::vtkPartialPreIntegration
   VTK::FiltersGeneral VTK::ImagingCore VTK::ImagingSources VTK::IOImage VTK::RenderingOpenGL2
@@ -31,4 +32,20 @@ foreach (test IN LISTS ppi_render_tests)
     COMMAND PPIRenderTests ${name} -B "${ppi_baseline_dir}" -V "${ppi_baseline_dir}/${name}.png"
       -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
   set_tests_properties(${name} PROPERTIES LABELS "render")
+endforeach ()
+
+# The same tests under each headless context, with no X display: -egl (EGL
+# device platform or Mesa surfaceless), -osmesa. They must match the same
+# baselines; a context that cannot be made fails the test.
+find_program(PPI_ENV_EXECUTABLE env REQUIRED)
+foreach (context IN ITEMS egl osmesa)
+  foreach (test IN LISTS ppi_render_tests)
+    get_filename_component(name "${test}" NAME_WE)
+    add_test(NAME ${name}-${context}
+      COMMAND "${PPI_ENV_EXECUTABLE}" -u DISPLAY -u WAYLAND_DISPLAY -u XAUTHORITY PPI_CONTEXT=${context}
+        $<TARGET_FILE:PPIRenderTests> ${name} -B "${ppi_baseline_dir}" -V "${ppi_baseline_dir}/${name}.png"
+        -T "${CMAKE_BINARY_DIR}/Testing/Temporary/${context}")
+    set_tests_properties(${name}-${context} PROPERTIES LABELS "render;headless;${context}")
+  endforeach ()
+  file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/${context}")
 endforeach ()

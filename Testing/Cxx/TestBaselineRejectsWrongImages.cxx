@@ -11,7 +11,7 @@ namespace
 {
 vtkSmartPointer<vtkImageData> Render(vtkAbstractVolumeMapper* mapper)
 {
-  vtkNew<vtkRenderWindow> window;
+  auto window = ppitest::NewRenderWindow();
   window->OffScreenRenderingOn();
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);

@@ -6,7 +6,7 @@
 
 int TestPartialPreIntegrationImage(int argc, char* argv[])
 {
-  vtkNew<vtkRenderWindow> window;
+  auto window = ppitest::NewRenderWindow();
   window->OffScreenRenderingOn();
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);

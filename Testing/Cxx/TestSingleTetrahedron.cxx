@@ -97,7 +97,7 @@ int TestSingleTetrahedron(int, char*[])
   const int W = 128, H = 128;
   const double tolerance = 1.0 / 1024.0, edgeTolerance = 1.0 / 64.0;
   int failures = 0;
-  vtkNew<vtkRenderWindow> window;
+  auto window = ppitest::NewRenderWindow();
   window->SetSize(W, H);
   window->SetMultiSamples(0);
   window->OffScreenRenderingOn();

@@ -76,12 +76,38 @@ inline vtkSmartPointer<vtkVolumeProperty> WaveletProperty(double unitDistance = 
 #endif
 
 #include "vtkCamera.h"
+#include "vtkPartialPreIntegrationHeadlessWindow.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace ppitest
 {
+// The window a render test draws into: VTK's default (GLX) window, or with
+// PPI_CONTEXT=egl|osmesa|auto a headless one. Ends the test (exit 1) when the
+// context cannot be made: a context variant must not pass by skipping.
+inline vtkSmartPointer<vtkRenderWindow> NewRenderWindow()
+{
+  const char* context = std::getenv("PPI_CONTEXT");
+  vtkSmartPointer<vtkRenderWindow> window;
+  window.TakeReference(
+    vtkPartialPreIntegrationHeadlessWindow::NewRenderWindow(context && *context ? context : "glx"));
+  if (!window)
+  {
+    std::printf("no render window: %s\n",
+      vtkPartialPreIntegrationHeadlessWindow::GetLastErrorMessage());
+    std::exit(1);
+  }
+  if (auto* headless = vtkPartialPreIntegrationHeadlessWindow::SafeDownCast(window))
+  {
+    std::printf("context: %s\n", headless->GetContextDescription());
+  }
+  return window;
+}
+
 // The baseline view of the wavelet: 300 x 300, black, no multisampling.
 constexpr int ImageSize = 300;
 // Largest vtkImageDifference error (per-pixel threshold 0, no shift, no

@@ -2,6 +2,7 @@
 
 Import with /usr/bin/python3 after `. build/env.sh`.
 """
+import os
 import time
 
 import numpy as np
@@ -14,6 +15,21 @@ from partialpreintegration import (vtkPartialPreIntegrationMapper,
 # Strict image comparison (vtkImageDifference with no per-pixel threshold, no
 # shifts, no averaging); VTK's defaults pass flipped and other mappers' images.
 IMAGE_THRESHOLD = 1.0
+
+
+def new_render_window():
+    """VTK's default window, or with PPI_CONTEXT=egl|osmesa|auto a headless one
+    (osmesa needs LD_PRELOAD=build/lib/libppiGLRedirect.so in Python)."""
+    context = os.environ.get("PPI_CONTEXT")
+    if not context:
+        return vtk.vtkRenderWindow()
+    from partialpreintegration import vtkPartialPreIntegrationHeadlessWindow as Headless
+    window = Headless.NewRenderWindow(context)
+    if window is None:
+        raise SystemExit("no render window: " + Headless.GetLastErrorMessage())
+    if hasattr(window, "GetContextDescription"):
+        print("context:", window.GetContextDescription())
+    return window
 
 
 def wavelet(n=21):
@@ -48,7 +64,7 @@ class Scene:
     """A render window, renderer and volume around one mapper."""
 
     def __init__(self, grid, prop, mapper, size=(300, 300)):
-        self.window = vtk.vtkRenderWindow()
+        self.window = new_render_window()
         self.window.SetSize(*size)
         self.window.SetMultiSamples(0)
         self.window.OffScreenRenderingOn()
