@@ -30,7 +30,8 @@ endif ()
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonMath RenderingCore RenderingVolume RenderingVolumeOpenGL2
   RenderingOpenGL2 RenderingUI InteractionStyle TestingRendering IOXML IOLegacy FiltersCore
-  FiltersGeneral glew Python WrappingPythonCore)
+  FiltersGeneral glew Python WrappingPythonCore
+  IOGeometry IOImage IOParallel jsoncpp vtksys) # the last line: ppi-render
 find_package(Threads REQUIRED)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
@@ -89,6 +90,9 @@ install(FILES "${CMAKE_BINARY_DIR}/${PPI_PYTHON_DIR}/partialpreintegration/__ini
 if (PPI_WITH_PARAVIEW AND EXISTS "${CMAKE_SOURCE_DIR}/Plugin/CMakeLists.txt")
   add_subdirectory(Plugin)
 endif ()
+
+# ppi-render, the command-line renderer.
+add_subdirectory(Tools)
 
 # build/env.sh: source it to use the build from Python, pvpython and ParaView.
 configure_file("${CMAKE_SOURCE_DIR}/Testing/env.sh.in" "${CMAKE_BINARY_DIR}/env.sh" @ONLY)

@@ -27,3 +27,31 @@ foreach (context IN ITEMS egl osmesa)
       "${CMAKE_BINARY_DIR}/Testing/Temporary/${context}")
   set_tests_properties(TestPythonImage-${context} PROPERTIES LABELS "render;python;headless;${context}")
 endforeach ()
+
+# ppi-render on real data (${PPI_DATA_DIR}) with DISPLAY removed (glx, the
+# reference, keeps it): sane PNGs, identical across contexts; and its errors.
+set(ppi_render_test "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPPIRender.py")
+set(ppi_render_out "${CMAKE_BINARY_DIR}/Testing/Temporary/ppi-render")
+set(ppi_tf_dir "${CMAKE_SOURCE_DIR}/Data/TransferFunctions")
+function (ppi_add_render_test name contexts)
+  add_test(NAME ${name} COMMAND "${Python3_EXECUTABLE}" "${ppi_render_test}" image
+    $<TARGET_FILE:ppi-render> "${ppi_render_out}" ${name} ${contexts} ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ppi_python_env}"
+    LABELS "render;headless;ppi-render")
+endfunction ()
+ppi_add_render_test(TestPPIRenderBluntFin egl,osmesa,glx
+  "${PPI_DATA_DIR}/bluntfinxyz.bin" "${PPI_DATA_DIR}/bluntfinq.bin" --tf "${ppi_tf_dir}/bluntfin.json"
+  --size 256x192 --frames 1 --azimuth 30 --elevation 30 --zoom 1.2)
+ppi_add_render_test(TestPPIRenderSPX egl,osmesa
+  "${PPI_DATA_DIR}/spx.inp" --tf "${ppi_tf_dir}/spx.json" --size 256x256 --frames 1
+  --azimuth 30 --elevation 20)
+ppi_add_render_test(TestPPIRenderVTU auto "${PPI_DATA_DIR}/can.vtu" --size 160 --frames 0
+  --azimuth 30 --elevation 20)
+ppi_add_render_test(TestPPIRenderLegacyVTK auto "${PPI_DATA_DIR}/tetraMesh.vtk" --size 160
+  --frames 0 --preset viridis)
+ppi_add_render_test(TestPPIRenderExodus auto "${PPI_DATA_DIR}/disk_out_ref.ex2" --array Temp
+  --size 160 --frames 0 --elevation 60 --preset hot)
+add_test(NAME TestPPIRenderErrors COMMAND "${Python3_EXECUTABLE}" "${ppi_render_test}" errors
+  $<TARGET_FILE:ppi-render> "${ppi_render_out}/errors" "${PPI_DATA_DIR}")
+set_tests_properties(TestPPIRenderErrors PROPERTIES ENVIRONMENT "${ppi_python_env}"
+  LABELS "headless;ppi-render")
