@@ -31,7 +31,7 @@ find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonMath RenderingCore RenderingVolume RenderingVolumeOpenGL2
   RenderingOpenGL2 RenderingUI InteractionStyle TestingRendering IOXML IOLegacy FiltersCore
   FiltersGeneral glew Python WrappingPythonCore
-  IOGeometry IOImage IOParallel jsoncpp vtksys) # the last line: ppi-render
+  IOGeometry IOImage IOParallel jsoncpp vtksys) # this line: ppi-render
 find_package(Threads REQUIRED)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 

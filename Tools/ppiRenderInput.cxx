@@ -10,16 +10,15 @@
 #include "vtkDataSetReader.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
-#include "vtkExodusIIReader.h"
 #include "vtkFloatArray.h"
 #include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkXMLGenericDataObjectReader.h"
 
 #include <vtksys/SystemTools.hxx>
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -132,116 +131,53 @@ vtkSmartPointer<vtkDataObject> ReadAVS(const std::string& file, std::string& err
   return output;
 }
 
-vtkSmartPointer<vtkDataObject> ReadPLOT3D(const InputOptions& o, std::string& error)
+// PLOT3D and Exodus II readers pull in MPI, NetCDF and HDF5: they live in
+// their own modules (libppiRenderPLOT3D.so, libppiRenderExodus.so), loaded
+// from ppi-render's ../lib (or the library path) only when a file needs them.
+vtkSmartPointer<vtkDataObject> ReadWithModule(
+  const char* module, const char* function, const InputOptions& o, std::string& error)
 {
-  vtkNew<vtkMultiBlockPLOT3DReader> reader;
-  reader->SetXYZFileName(o.File.c_str());
-  reader->SetQFileName(o.SecondFile.c_str());
-  reader->AutoDetectFormatOn();
-  reader->SetScalarFunctionNumber(o.Plot3DFunction);
-  reader->Update();
-  vtkMultiBlockDataSet* blocks = reader->GetOutput();
+  std::vector<std::string> candidates;
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+  if (n > 0)
+  {
+    exe[n] = '\0';
+    const std::string bin = vtksys::SystemTools::GetFilenamePath(exe);
+    candidates.push_back(bin + "/../lib/" + module);
+  }
+  candidates.emplace_back(module);
+  void* handle = nullptr;
+  std::string why;
+  for (const std::string& c : candidates)
+  {
+    if ((handle = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL)))
+    {
+      break;
+    }
+    const char* e = dlerror();
+    why = e ? e : "";
+  }
+  if (!handle)
+  {
+    error = std::string("this format needs ") + module + ", which cannot be loaded (" + why + ")";
+    return nullptr;
+  }
+  auto read = reinterpret_cast<ReaderFunction>(dlsym(handle, function));
+  if (!read)
+  {
+    error = std::string(module) + " has no " + function;
+    return nullptr;
+  }
+  vtkSmartPointer<vtkDataObject> data;
+  data.TakeReference(read(o, error));
   const std::string vtkError = OutputWindow::Install()->TakeErrors();
-  if (!vtkError.empty() || !blocks || blocks->GetNumberOfBlocks() == 0 || !blocks->GetBlock(0))
+  if (!data || !vtkError.empty())
   {
-    error = "cannot read PLOT3D " + o.File + " + " + o.SecondFile +
-      (vtkError.empty() ? "" : ": " + vtkError);
+    error += vtkError.empty() ? "" : ": " + vtkError;
     return nullptr;
   }
-  return blocks;
-}
-
-// Sends stderr (fd 2) to a temporary file while it lives: the Exodus and
-// NetCDF C libraries print their errors there, several lines each.
-class StderrCapture
-{
-public:
-  StderrCapture()
-  {
-    std::fflush(stderr);
-    this->File = std::tmpfile();
-    this->Saved = dup(2);
-    if (this->File && this->Saved >= 0)
-    {
-      dup2(fileno(this->File), 2);
-    }
-  }
-  ~StderrCapture() { this->Restore(); }
-  // The captured lines that say ERROR (or the first line), joined.
-  std::string Restore()
-  {
-    if (this->Saved < 0 || !this->File)
-    {
-      return "";
-    }
-    std::fflush(stderr);
-    dup2(this->Saved, 2);
-    close(this->Saved);
-    this->Saved = -1;
-    std::rewind(this->File);
-    std::string text, first, errors;
-    char buffer[512];
-    while (std::fgets(buffer, sizeof(buffer), this->File))
-    {
-      std::string line = Trim(buffer);
-      if (line.empty())
-      {
-        continue;
-      }
-      if (first.empty())
-      {
-        first = line;
-      }
-      if (line.find("ERROR") != std::string::npos || line.find("NetCDF:") != std::string::npos)
-      {
-        errors += (errors.empty() ? "" : "; ") + line;
-      }
-    }
-    std::fclose(this->File);
-    this->File = nullptr;
-    return errors.empty() ? first : errors;
-  }
-
-private:
-  StderrCapture(const StderrCapture&) = delete;
-  void operator=(const StderrCapture&) = delete;
-  std::FILE* File = nullptr;
-  int Saved = -1;
-};
-
-vtkSmartPointer<vtkDataObject> ReadExodus(const InputOptions& o, std::string& error)
-{
-  StderrCapture capture;
-  vtkNew<vtkExodusIIReader> reader;
-  if (!reader->CanReadFile(o.File.c_str()))
-  {
-    const std::string why = capture.Restore();
-    error = "not an Exodus II file: " + o.File + (why.empty() ? "" : " (" + why + ")");
-    return nullptr;
-  }
-  reader->SetFileName(o.File.c_str());
-  reader->UpdateInformation();
-  reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
-  reader->SetAllArrayStatus(vtkExodusIIReader::ELEM_BLOCK, 1);
-  const int steps = reader->GetNumberOfTimeSteps();
-  if (o.TimeStep < 0 || (steps > 0 && o.TimeStep >= steps))
-  {
-    error = "--time-step " + std::to_string(o.TimeStep) + " out of range (the file has " +
-      std::to_string(steps) + " time steps)";
-    return nullptr;
-  }
-  reader->SetTimeStep(o.TimeStep);
-  reader->Update();
-  vtkSmartPointer<vtkDataObject> output = reader->GetOutputDataObject(0);
-  const std::string library = capture.Restore();
-  std::string vtkError = OutputWindow::Install()->TakeErrors();
-  if (!vtkError.empty() || !output)
-  {
-    vtkError += (vtkError.empty() || library.empty() ? "" : "; ") + library;
-    error = "cannot read Exodus II " + o.File + (vtkError.empty() ? "" : ": " + vtkError);
-    return nullptr;
-  }
-  return output;
+  return data; // the module stays loaded: the data's classes live in it
 }
 
 template <typename Reader>
@@ -539,7 +475,7 @@ bool ReadInput(const InputOptions& o, Input& input, std::string& error)
   if (!o.SecondFile.empty())
   {
     input.Format = "PLOT3D";
-    data = ReadPLOT3D(o, error);
+    data = ReadWithModule("libppiRenderPLOT3D.so", "ppiRenderReadPLOT3D", o, error);
   }
   else if (ext == ".inp")
   {
@@ -549,7 +485,7 @@ bool ReadInput(const InputOptions& o, Input& input, std::string& error)
   else if (ext == ".ex2" || ext == ".exo" || ext == ".e" || ext == ".exii" || ext == ".g")
   {
     input.Format = "Exodus II";
-    data = ReadExodus(o, error);
+    data = ReadWithModule("libppiRenderExodus.so", "ppiRenderReadExodus", o, error);
   }
   else if (ext == ".vtk")
   {

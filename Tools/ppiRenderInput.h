@@ -35,6 +35,13 @@ struct Input
   bool Tetrahedralized = false;
 };
 
+/**
+ * A reader module's entry point (extern "C", see ppiRenderReaders.cxx): the
+ * data read (a new reference) or nullptr with error. VTK's own error messages
+ * are collected by ppi-render's output window and appended by the caller.
+ */
+using ReaderFunction = vtkDataObject* (*)(const InputOptions& options, std::string& error);
+
 /// Reads, tetrahedralizes and selects the scalars. false: error (one line).
 bool ReadInput(const InputOptions& options, Input& input, std::string& error);
 
