@@ -2,6 +2,7 @@
 #   make demo   install what is missing, build, render the default scene, print figures
 #   make test   install what is missing, build, run every test
 #   make bench  the full benchmark (build/bench/results.json, results.md, plots)
+#   make pack   ppi-render and the libraries a machine without ParaView needs (README, "Headless")
 BUILD      ?= build
 PYTHON     := /usr/bin/python3
 CMAKE_ARGS ?=
@@ -9,9 +10,10 @@ XVFB       := xvfb-run -a -s "-screen 0 1280x1024x24"
 APT_PACKAGES := paraview paraview-dev python3-paraview mpi-default-dev libutfcpp-dev \
   libglew-dev liblz4-dev libdouble-conversion-dev libtiff-dev libglm-dev libosmesa6-dev \
   libegl-dev libgl1-mesa-dri xvfb xauth cmake ninja-build g++ python3-numpy
+PPI_DATA   ?= $(CURDIR)/../shared/data
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test demo bench bench-quick clean
+.PHONY: all deps build test demo bench bench-quick clean pack pack-check
 
 all: build
 
@@ -44,6 +46,15 @@ bench: build
 bench-quick: build
 	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \
 	  $(XVFB) $(PYTHON) Testing/Python/bench.py --quick --out $(BUILD)/bench-quick
+
+# PACK_OPTIONS: --readers (PLOT3D, Exodus II), --mesa (llvmpipe for machines without a GPU driver)
+PACK_OPTIONS ?= --readers
+PACK         ?= $(BUILD)/ppi-render-runtime.tar.xz
+pack: build
+	Tools/pack-runtime.sh $(PACK_OPTIONS) $(BUILD) $(PACK)
+
+pack-check: pack
+	Tools/pack-runtime.sh --check $(PACK) $(PPI_DATA)/spx.inp
 
 clean:
 	rm -rf $(BUILD)
