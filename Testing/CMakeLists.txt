@@ -55,3 +55,10 @@ add_test(NAME TestPPIRenderErrors COMMAND "${Python3_EXECUTABLE}" "${ppi_render_
   $<TARGET_FILE:ppi-render> "${ppi_render_out}/errors" "${PPI_DATA_DIR}")
 set_tests_properties(TestPPIRenderErrors PROPERTIES ENVIRONMENT "${ppi_python_env}"
   LABELS "headless;ppi-render")
+
+# libppiGLRedirect must forward every GL function the binaries call directly.
+add_test(NAME TestGLRedirectCoverage COMMAND "${Python3_EXECUTABLE}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestGLRedirectCoverage.py"
+  $<TARGET_FILE:PartialPreIntegration::GLRedirect> $<TARGET_FILE:ppi-render>
+  $<TARGET_FILE:PPIRenderTests> $<TARGET_FILE:ppiRenderPLOT3D> $<TARGET_FILE:ppiRenderExodus>)
+set_tests_properties(TestGLRedirectCoverage PROPERTIES LABELS "headless")
