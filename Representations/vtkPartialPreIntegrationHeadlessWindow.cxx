@@ -230,12 +230,13 @@ struct OSMesaLibrary
 private:
   void Load()
   {
-    std::vector<std::string> names;
-    if (const char* path = std::getenv("PPI_OSMESA_LIBRARY"))
+    // PPI_OSMESA_LIBRARY, when set, is the only library tried.
+    std::vector<std::string> names = { "libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so" };
+    const char* path = std::getenv("PPI_OSMESA_LIBRARY");
+    if (path && *path)
     {
-      names.emplace_back(path);
+      names = { path };
     }
-    names.insert(names.end(), { "libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so" });
     for (const std::string& name : names)
     {
       if ((this->Handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL)))
@@ -245,7 +246,10 @@ private:
     }
     if (!this->Handle)
     {
-      this->Error = "cannot load libOSMesa.so.8 (install libosmesa6, or set PPI_OSMESA_LIBRARY)";
+      const char* why = dlerror();
+      this->Error = path && *path
+        ? std::string("cannot load PPI_OSMESA_LIBRARY=") + path + " (" + (why ? why : "?") + ")"
+        : "cannot load libOSMesa.so.8 (install libosmesa6, or set PPI_OSMESA_LIBRARY)";
       return;
     }
     this->CreateContextAttribs = reinterpret_cast<decltype(this->CreateContextAttribs)>(
@@ -288,6 +292,16 @@ int OSMesaUsers = 0;
 std::mutex OSMesaMutex;
 
 std::string LastFactoryError;
+
+std::string Join(const std::vector<std::string>& parts)
+{
+  std::string all;
+  for (const std::string& p : parts)
+  {
+    all += (all.empty() ? "" : "; ") + p;
+  }
+  return all;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -305,7 +319,9 @@ public:
   static constexpr int OSMesaBufferSize = 16; // never drawn into (NoBlit)
 
   bool Failed = false; // InitializeContext failed; do not retry every render
+  bool ConfigurationError = false; // a setting is wrong: no fallback to another context
   std::string Error;
+  std::string Skipped; // why the platforms tried before the one in use failed
   std::string InitError; // why VTK's OpenGL initialisation failed
   std::string Platform; // "EGL device 0 (...)", "EGL surfaceless (Mesa)", "OSMesa"
   std::string Description;
@@ -403,6 +419,7 @@ bool vtkPartialPreIntegrationHeadlessWindow::Internals::CreateEGL(int deviceInde
   if (!platformChoice.empty() && platformChoice != "device" && platformChoice != "surfaceless")
   {
     this->Error = "PPI_EGL_PLATFORM must be device or surfaceless, not '" + platformChoice + "'";
+    this->ConfigurationError = true;
     return false;
   }
   const bool tryDevices = platformChoice != "surfaceless";
@@ -433,8 +450,9 @@ bool vtkPartialPreIntegrationHeadlessWindow::Internals::CreateEGL(int deviceInde
     if (deviceIndex >= 0 && hardware.empty() && software.empty())
     {
       std::ostringstream msg;
-      msg << "EGL device " << deviceIndex << " does not exist (" << count << " devices)";
+      msg << "EGL device " << deviceIndex << " does not exist (devices: " << count << ")";
       this->Error = msg.str();
+      this->ConfigurationError = true;
       return false;
     }
   }
@@ -458,6 +476,7 @@ bool vtkPartialPreIntegrationHeadlessWindow::Internals::CreateEGL(int deviceInde
   {
     if (tryDevice(device, false))
     {
+      this->Skipped = Join(errors);
       return true;
     }
   }
@@ -470,6 +489,7 @@ bool vtkPartialPreIntegrationHeadlessWindow::Internals::CreateEGL(int deviceInde
             egl.GetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
             "EGL surfaceless (Mesa)", error))
       {
+        this->Skipped = Join(errors);
         return true;
       }
       errors.push_back(error);
@@ -483,15 +503,11 @@ bool vtkPartialPreIntegrationHeadlessWindow::Internals::CreateEGL(int deviceInde
   {
     if (tryDevice(device, true))
     {
+      this->Skipped = Join(errors);
       return true;
     }
   }
-  std::string message = "EGL: no context";
-  for (size_t i = 0; i < errors.size(); ++i)
-  {
-    message += (i == 0 ? ": " : "; ") + errors[i];
-  }
-  this->Error = message;
+  this->Error = "EGL: no context: " + Join(errors);
   return false;
 }
 
@@ -615,6 +631,7 @@ void vtkPartialPreIntegrationHeadlessWindow::PrintSelf(ostream& os, vtkIndent in
      << "\n";
   os << indent << "ContextDescription: " << this->Impl->Description << "\n";
   os << indent << "ContextError: " << this->Impl->Error << "\n";
+  os << indent << "SkippedContexts: " << this->Impl->Skipped << "\n";
 }
 
 const char* vtkPartialPreIntegrationHeadlessWindow::GetContextTypeAsString(int type)
@@ -661,6 +678,11 @@ const char* vtkPartialPreIntegrationHeadlessWindow::GetContextError()
   return this->Impl->Error.c_str();
 }
 
+const char* vtkPartialPreIntegrationHeadlessWindow::GetSkippedContexts()
+{
+  return this->Impl->Skipped.c_str();
+}
+
 bool vtkPartialPreIntegrationHeadlessWindow::InitializeContext()
 {
   Internals& I = *this->Impl;
@@ -684,9 +706,13 @@ bool vtkPartialPreIntegrationHeadlessWindow::InitializeContext()
     order.push_back(OSMESA);
   }
   std::string errors;
+  I.Skipped.clear();
+  I.ConfigurationError = false;
   for (int type : order)
   {
+    std::string skippedHere;
     const bool made = type == EGL ? I.CreateEGL(this->DeviceIndex) : I.CreateOSMesa();
+    skippedHere.swap(I.Skipped);
     if (made)
     {
       this->ActiveContextType = type;
@@ -706,6 +732,8 @@ bool vtkPartialPreIntegrationHeadlessWindow::InitializeContext()
         I.Description = I.Platform + ", " + (version ? version : "?") + ", " +
           (renderer ? renderer : "?");
         I.Error.clear();
+        I.Skipped = errors;
+        I.Skipped += (I.Skipped.empty() || skippedHere.empty() ? "" : "; ") + skippedHere;
         return true;
       }
       I.Error = I.Platform + ": VTK could not initialise OpenGL (" + I.InitError + ")";
@@ -715,6 +743,10 @@ bool vtkPartialPreIntegrationHeadlessWindow::InitializeContext()
       type == EGL ? I.DestroyEGL() : I.DestroyOSMesa();
     }
     errors += (errors.empty() ? "" : "; ") + I.Error;
+    if (I.ConfigurationError)
+    {
+      break;
+    }
   }
   I.Error = errors;
   I.Failed = true;
@@ -734,6 +766,7 @@ void vtkPartialPreIntegrationHeadlessWindow::OpenGLInitContext()
 #endif
     if (!accepted)
     {
+      // Not the superclass: it would run glewInit again and report it twice.
       this->Impl->InitError = std::string("glewInit failed: ") +
         reinterpret_cast<const char*>(glewGetErrorString(result));
       return;
@@ -931,7 +964,15 @@ vtkRenderWindow* vtkPartialPreIntegrationHeadlessWindow::NewRenderWindow(const c
   }
   if (const char* device = std::getenv("PPI_EGL_DEVICE"))
   {
-    window->SetDeviceIndex(std::atoi(device));
+    char* end = nullptr;
+    const long index = std::strtol(device, &end, 10);
+    if (!*device || *end || index < 0 || index > 1024)
+    {
+      window->Delete();
+      LastFactoryError = std::string("PPI_EGL_DEVICE must be a device index, not '") + device + "'";
+      return nullptr;
+    }
+    window->SetDeviceIndex(static_cast<int>(index));
   }
   if (!window->InitializeContext())
   {

@@ -18,7 +18,8 @@
  *   With GLVND's libOpenGL/libGL in the process it also needs the GL redirect
  *   (libppiGLRedirect, see ppiGLRedirect.h) first in the lookup order; the
  *   window checks and reports when it is not.
- * - AUTO (default): EGL, then OSMesa.
+ * - AUTO (default): EGL, then OSMesa. A wrong setting (PPI_EGL_PLATFORM, a
+ *   device index that does not exist) is an error, not a reason to fall back.
  *
  * GLEW built for GLX returns GLEW_ERROR_NO_GLX_DISPLAY from glewInit once it
  * has loaded every GL entry point and finds no X display; the window accepts
@@ -100,6 +101,12 @@ public:
 
   /// Why the last InitializeContext failed ("" if it did not).
   const char* GetContextError();
+
+  /**
+   * Why the platforms tried before the one in use failed, e.g. a GPU's EGL
+   * device before Mesa surfaceless ("" if the first one worked).
+   */
+  const char* GetSkippedContexts();
 
   /**
    * A new render window for the named context ("auto", "egl", "osmesa",

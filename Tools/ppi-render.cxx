@@ -724,6 +724,10 @@ int Run(const Options& o)
   if (auto* headless = vtkPartialPreIntegrationHeadlessWindow::SafeDownCast(window))
   {
     say("context: %s\n", headless->GetContextDescription());
+    if (*headless->GetSkippedContexts())
+    {
+      say("context skipped: %s\n", headless->GetSkippedContexts());
+    }
   }
   else
   {
