@@ -37,7 +37,10 @@ endforeach ()
 # The same tests under each headless context, with no X display: -egl (EGL
 # device platform or Mesa surfaceless), -osmesa. They must match the same
 # baselines; a context that cannot be made fails the test.
-find_program(PPI_ENV_EXECUTABLE env REQUIRED)
+find_program(PPI_ENV_EXECUTABLE env)
+if (NOT PPI_ENV_EXECUTABLE)
+  set(PPI_ENV_EXECUTABLE env)
+endif ()
 foreach (context IN ITEMS egl osmesa)
   foreach (test IN LISTS ppi_render_tests)
     get_filename_component(name "${test}" NAME_WE)
