@@ -307,8 +307,11 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   }
   if (I.Context && I.Context != win)
   {
-    // another window: its context does not share our objects
-    I.Release(I.Context);
+    // another window: its context does not share our objects; free them in theirs
+    vtkOpenGLRenderWindow* previous = I.Context;
+    previous->MakeCurrent();
+    I.Release(previous);
+    win->MakeCurrent();
   }
   vtkOpenGLClearErrorMacro();
 

@@ -30,7 +30,7 @@ void Count(vtkObject*, unsigned long, void*, void*)
 
 struct Rig
 {
-  vtkNew<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderWindow> Window = ppitest::NewRenderWindow();
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkPartialPreIntegrationMapper> Mapper;
   vtkNew<vtkVolume> Volume;
