@@ -16,7 +16,7 @@ import ppi_scenes as S
 
 count = int(sys.argv[1]) if len(sys.argv) > 1 else 200
 seed = int(sys.argv[2]) if len(sys.argv) > 2 else 2026
-only = int(sys.argv[3]) if len(sys.argv) > 3 else None  # rerun one case
+only = int(sys.argv[3]) if len(sys.argv) > 3 and sys.argv[3] != "all" else None  # rerun one case
 W = H = 40
 errors = []
 mapper = S.vtkPartialPreIntegrationMapper()
