@@ -128,6 +128,9 @@ def scenes(data, quick):
     out.append(("delaunay", delaunay,
                 lambda: tf_property([(0, 0.1, 0.2, 0.9), (0.5, 0.9, 0.9, 0.3), (1, 0.9, 0.1, 0.1)],
                                     [(0, 0.0), (1, 0.8)], 0.1), (30, 20, 1.1), 160 if quick else 400, False))
+    out.append(("nonconvex", lambda: S.nonconvex_mesh(n_points=n, seed=7),
+                lambda: tf_property([(0, 0.1, 0.2, 0.9), (0.5, 0.9, 0.9, 0.3), (1, 0.9, 0.1, 0.1)],
+                                    [(0, 0.1), (1, 0.9)], 0.05), (60, 15, 1.1), 160 if quick else 400, False))
     out.append(("delaunay_peak", delaunay,
                 lambda: S.peak_property(center=0.55, width=0.01, unit_distance=0.05), (30, 20, 1.1),
                 160 if quick else 400, False))
@@ -182,7 +185,8 @@ def renderer_list(quick):
          ("ours average", {"mode": "average"}, ours(0)),
          ("ours partial, no split", {"mode": "partial", "split": False}, ours(1, split=False)),
          ("ours partial, centroid sort", {"mode": "partial", "sort": "centroid"}, ours(1, sort=0)),
-         ("ours partial, power sort", {"mode": "partial", "sort": "power"}, ours(1, sort=1))]
+         ("ours partial, power sort", {"mode": "partial", "sort": "power"}, ours(1, sort=1)),
+         ("ours exact, no split", {"mode": "exact", "split": False}, ours(2, split=False))]
     for n in (64, 128, 256, 1024):
         r.append(("ours partial table %d" % n, {"mode": "partial", "table": n}, ours(1, table=n)))
     r.append(("VTK projected tetrahedra", {}, vtk_pt))
@@ -217,7 +221,7 @@ def use_mapper(sc, mapper, grid):
 
 
 def gl_renderer_string():
-    w = vtk.vtkRenderWindow()
+    w = S.new_render_window()
     w.OffScreenRenderingOn()
     w.SetSize(8, 8)
     w.Render()

@@ -235,3 +235,24 @@ def simple_property(opacity_values=((0.0, 0.3), (1.0, 0.3)), unit_distance=0.5):
     prop.SetScalarOpacity(opacity)
     prop.SetScalarOpacityUnitDistance(unit_distance)
     return prop
+
+
+def nonconvex_mesh(n_points=2000, seed=7):
+    """random_mesh with a tunnel carved through it (cells whose centre lies in a
+    cylinder along y, for y > 0.25): a non-convex mesh whose rays leave and re-enter."""
+    grid = random_mesh(n_points=n_points, seed=seed)
+    keep = vtk.vtkIdList()
+    centre = [0.0, 0.0, 0.0]
+    for c in range(grid.GetNumberOfCells()):
+        pts = grid.GetCell(c).GetPoints()
+        for k in range(3):
+            centre[k] = sum(pts.GetPoint(j)[k] for j in range(4)) / 4.0
+        if not ((centre[0] - 0.5) ** 2 + (centre[2] - 0.5) ** 2 < 0.06 and centre[1] > 0.25):
+            keep.InsertNextId(c)
+    extract = vtk.vtkExtractCells()
+    extract.SetInputData(grid)
+    extract.SetCellList(keep)
+    extract.Update()
+    out = vtk.vtkUnstructuredGrid()
+    out.DeepCopy(extract.GetOutput())
+    return out
