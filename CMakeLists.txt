@@ -54,9 +54,16 @@ target_include_directories(PPICore PUBLIC
 install(TARGETS PPICore EXPORT PartialPreIntegration ARCHIVE DESTINATION lib)
 
 # The VTK module and its Python package `partialpreintegration`.
+set(ppi_module_files "${CMAKE_SOURCE_DIR}/Representations/vtk.module")
+set(ppi_requested_modules PartialPreIntegration::vtkPartialPreIntegration)
+if (PPI_WITH_PARAVIEW)
+  # The ParaView representation (client-server wrapped by Plugin/).
+  list(APPEND ppi_module_files "${CMAKE_SOURCE_DIR}/Representations/ParaView/vtk.module")
+  list(APPEND ppi_requested_modules PartialPreIntegration::vtkPartialPreIntegrationParaView)
+endif ()
 vtk_module_scan(
-  MODULE_FILES     "${CMAKE_SOURCE_DIR}/Representations/vtk.module"
-  REQUEST_MODULES  PartialPreIntegration::vtkPartialPreIntegration
+  MODULE_FILES     ${ppi_module_files}
+  REQUEST_MODULES  ${ppi_requested_modules}
   PROVIDES_MODULES ppi_modules
   ENABLE_TESTS     OFF)
 vtk_module_build(
@@ -67,10 +74,13 @@ vtk_module_build(
   LICENSE_DESTINATION "share/doc/partialpreintegration"
   VERSION             "${PROJECT_VERSION}")
 target_compile_options(vtkPartialPreIntegration PRIVATE ${ppi_warnings})
+if (PPI_WITH_PARAVIEW)
+  target_compile_options(vtkPartialPreIntegrationParaView PRIVATE ${ppi_warnings})
+endif ()
 
 set(PPI_PYTHON_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages")
 vtk_module_wrap_python(
-  MODULES            ${ppi_modules}
+  MODULES            PartialPreIntegration::vtkPartialPreIntegration
   PYTHON_PACKAGE     partialpreintegration
   MODULE_DESTINATION "${PPI_PYTHON_DIR}"
   LIBRARY_DESTINATION lib

@@ -1,0 +1,83 @@
+/**
+ * @class   vtkPartialPreIntegrationRepresentation
+ * @brief   ParaView volume representation of unstructured grids drawn by
+ *          vtkPartialPreIntegrationMapper.
+ *
+ * ParaView's vtkUnstructuredGridVolumeRepresentation with our mapper
+ * registered (AddVolumeMapper) under GetMapperName() and made the active one. All of
+ * the stock behaviour is inherited unchanged: the input is merged and
+ * tetrahedralized by vtkVolumeRepresentationPreprocessor (any cell type,
+ * composite inputs), the view is asked for ordered compositing (translucent
+ * volumes in parallel), the colour/opacity transfer functions and the unit
+ * distance go to the vtkVolumeProperty, and interaction uses the LOD
+ * geometry (a translucent surface) of the base class.
+ *
+ * The mapper's settings are forwarded one to one. To add one: a Set/Get pair
+ * here, one vtkPPIForwardSettingMacro line in the .cxx and one property block
+ * in Plugin/PartialPreIntegration/PartialPreIntegration.xml (see README.md).
+ *
+ * @sa vtkPartialPreIntegrationMapper vtkUnstructuredGridVolumeRepresentation
+ */
+#ifndef vtkPartialPreIntegrationRepresentation_h
+#define vtkPartialPreIntegrationRepresentation_h
+
+#include "vtkPartialPreIntegrationParaViewModule.h" // for export macro
+#include "vtkUnstructuredGridVolumeRepresentation.h"
+
+class vtkPartialPreIntegrationMapper;
+
+class VTKPARTIALPREINTEGRATIONPARAVIEW_EXPORT vtkPartialPreIntegrationRepresentation
+  : public vtkUnstructuredGridVolumeRepresentation
+{
+public:
+  static vtkPartialPreIntegrationRepresentation* New();
+  vtkTypeMacro(vtkPartialPreIntegrationRepresentation, vtkUnstructuredGridVolumeRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Name under which the mapper is registered with AddVolumeMapper.
+  static const char* GetMapperName() { return "Partial Pre-Integration"; }
+
+  ///@{
+  /**
+   * Forwarded to vtkPartialPreIntegrationMapper::SetIntegrationMode:
+   * 0 average colour and attenuation, 1 partial pre-integration (default).
+   * A value the mapper does not accept is reported as an error.
+   */
+  void SetIntegrationMode(int mode);
+  int GetIntegrationMode();
+  ///@}
+
+  ///@{
+  /**
+   * Forwarded to vtkPartialPreIntegrationMapper::SetPsiTableSize: N of the
+   * N x N Psi table, 2..4096, default 512.
+   */
+  void SetPsiTableSize(int n);
+  int GetPsiTableSize();
+  ///@}
+
+  /**
+   * Only GetMapperName() is accepted (the stock mappers belong to the stock
+   * "Volume" representation); any other name is reported as an error and the
+   * partial pre-integration mapper stays active.
+   */
+  void SetActiveVolumeMapper(const char* name) override;
+
+  /// The mapper (always the active volume mapper of this representation).
+  vtkPartialPreIntegrationMapper* GetPartialPreIntegrationMapper() { return this->Mapper; }
+
+protected:
+  vtkPartialPreIntegrationRepresentation();
+  ~vtkPartialPreIntegrationRepresentation() override;
+
+  /// Unstructured grids, structured grids and composites of them.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  vtkPartialPreIntegrationMapper* Mapper;
+
+private:
+  vtkPartialPreIntegrationRepresentation(const vtkPartialPreIntegrationRepresentation&) = delete;
+  void operator=(const vtkPartialPreIntegrationRepresentation&) = delete;
+};
+
+#endif
