@@ -11,3 +11,8 @@ endfunction ()
 ppi_add_python_test(TestPythonImport TestPythonImport.py)
 ppi_add_python_test(TestPythonImage TestPythonImage.py
   "${CMAKE_SOURCE_DIR}/Data/Baseline/TestPartialPreIntegrationImage.png" "${CMAKE_BINARY_DIR}/Testing/Temporary")
+
+# ParaView plugin tests (pvpython, pvbatch, MPI, GUI).
+if (PPI_WITH_PARAVIEW)
+  add_subdirectory(ParaView)
+endif ()

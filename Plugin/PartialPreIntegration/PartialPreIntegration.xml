@@ -92,6 +92,7 @@
           <PropertyGroup label="Partial Pre-Integration">
             <Property name="IntegrationMode" />
             <Property name="PsiTableSize" />
+            <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

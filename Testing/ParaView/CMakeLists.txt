@@ -1,0 +1,34 @@
+# ParaView tests (label "paraview"): the plugin in pvpython, pvbatch (serial and
+# 2 MPI ranks) and the GUI. They load the plugin from the build tree and use the
+# Python package and helpers from the build and source trees.
+find_program(PPI_PVPYTHON pvpython REQUIRED)
+find_program(PPI_PVBATCH pvbatch REQUIRED)
+find_program(PPI_PARAVIEW paraview)
+find_program(PPI_MPIEXEC NAMES mpiexec mpirun)
+
+set(ppi_pv_dir "${CMAKE_CURRENT_SOURCE_DIR}")
+set(ppi_pv_temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set(ppi_pv_baselines "${CMAKE_SOURCE_DIR}/Data/Baseline")
+set(ppi_pv_env
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${PPI_PYTHON_DIR}:${CMAKE_SOURCE_DIR}/Testing/Python:${ppi_pv_dir}"
+  "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib"
+  # the tests load the plugin themselves; an inherited path would load it twice
+  "PV_PLUGIN_PATH="
+  "PPI_PVPYTHON=${PPI_PVPYTHON}"
+  "PPI_PVBATCH=${PPI_PVBATCH}"
+  "PPI_PARAVIEW=${PPI_PARAVIEW}"
+  "PPI_MPIEXEC=${PPI_MPIEXEC}"
+  "PPI_PLUGIN=$<TARGET_FILE:PartialPreIntegration>")
+
+# ppi_add_paraview_test(NAME RUNNER SCRIPT ARGS...): RUNNER is pvpython or
+# /usr/bin/python3 (drivers that start pvbatch, mpiexec or paraview).
+function (ppi_add_paraview_test name runner script)
+  add_test(NAME ${name} COMMAND "${runner}" "${ppi_pv_dir}/${script}" ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "${ppi_pv_env}"
+    LABELS "render;paraview"
+    TIMEOUT 120)
+endfunction ()
+
+ppi_add_paraview_test(TestParaViewImage "${PPI_PVPYTHON}" TestParaViewImage.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_baselines}/TestParaViewImage.png" "${ppi_pv_temp}")
