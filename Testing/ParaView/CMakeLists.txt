@@ -32,3 +32,8 @@ endfunction ()
 
 ppi_add_paraview_test(TestParaViewImage "${PPI_PVPYTHON}" TestParaViewImage.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_baselines}/TestParaViewImage.png" "${ppi_pv_temp}")
+
+if (PPI_MPIEXEC)
+  ppi_add_paraview_test(TestParaViewMPI "${Python3_EXECUTABLE}" TestParaViewMPI.py "${ppi_pv_temp}")
+  set_tests_properties(TestParaViewMPI PROPERTIES PROCESSORS 2)
+endif ()
