@@ -37,3 +37,8 @@ if (PPI_MPIEXEC)
   ppi_add_paraview_test(TestParaViewMPI "${Python3_EXECUTABLE}" TestParaViewMPI.py "${ppi_pv_temp}")
   set_tests_properties(TestParaViewMPI PROPERTIES PROCESSORS 2)
 endif ()
+
+if (PPI_PARAVIEW)
+  ppi_add_paraview_test(TestParaViewGUI "${Python3_EXECUTABLE}" TestParaViewGUI.py
+    "${ppi_pv_baselines}/TestParaViewImage.png" "${ppi_pv_temp}")
+endif ()
