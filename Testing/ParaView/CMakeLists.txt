@@ -42,3 +42,6 @@ if (PPI_PARAVIEW)
   ppi_add_paraview_test(TestParaViewGUI "${Python3_EXECUTABLE}" TestParaViewGUI.py
     "${ppi_pv_baselines}/TestParaViewImage.png" "${ppi_pv_temp}")
 endif ()
+
+ppi_add_paraview_test(TestParaViewState "${PPI_PVPYTHON}" TestParaViewState.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
