@@ -72,11 +72,43 @@
       <!-- end of PartialPreIntegrationRepresentation -->
     </RepresentationProxy>
 
-    <!-- "Partial Pre-Integration" in the Representation list. The sub-proxy
+    <!-- "Partial Pre-Integration" in the Representation list of unstructured
+         grids and of structured grids (and of composites of them): the two
+         Extension blocks are the same but for their name. The sub-proxy
          shares the stock volume representation's properties (colour map,
-         opacity function, Scalar Opacity Unit Distance, ...) so that switching
-         between "Volume" and "Partial Pre-Integration" keeps them. -->
+         opacity function, Scalar Opacity Unit Distance, ...; ParaView's sharing
+         is one way, stock to ours) so that switching between "Volume" and
+         "Partial Pre-Integration" keeps them. The stock "Volume Rendering"
+         group is shown for "Volume" only, so our group shows the unit
+         distance too (as PPIScalarOpacityUnitDistance). -->
     <Extension name="UnstructuredGridRepresentation">
+      <RepresentationType subproxy="PartialPreIntegrationRepresentation"
+                          text="Partial Pre-Integration" />
+      <SubProxy>
+        <Proxy name="PartialPreIntegrationRepresentation"
+               proxygroup="representations"
+               proxyname="PartialPreIntegrationRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="SelectMapper" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Partial Pre-Integration">
+            <Property name="IntegrationMode" />
+            <Property name="PsiTableSize" />
+            <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Partial Pre-Integration" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+    <Extension name="StructuredGridRepresentation">
       <RepresentationType subproxy="PartialPreIntegrationRepresentation"
                           text="Partial Pre-Integration" />
       <SubProxy>

@@ -45,3 +45,6 @@ endif ()
 
 ppi_add_paraview_test(TestParaViewState "${PPI_PVPYTHON}" TestParaViewState.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+
+ppi_add_paraview_test(TestParaViewCellTypes "${PPI_PVPYTHON}" TestParaViewCellTypes.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
