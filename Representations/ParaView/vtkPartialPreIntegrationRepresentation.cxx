@@ -1,9 +1,14 @@
 #include "vtkPartialPreIntegrationRepresentation.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCellType.h"
+#include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartialPreIntegrationMapper.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolumeRepresentationPreprocessor.h"
 
 #include <cstring>
 
@@ -68,6 +73,37 @@ int vtkPartialPreIntegrationRepresentation::FillInputPortInformation(int, vtkInf
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPartialPreIntegrationRepresentation::UpdateMapperParameters()
+{
+  this->Superclass::UpdateMapperParameters();
+  // Without an array the volume is not drawn at all (as with the stock Volume
+  // representation, which however picks an array when it is chosen). Say so,
+  // unless there is nothing to draw anyway (no tetrahedra after the
+  // preprocessor).
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+    ? info->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  vtkUnstructuredGrid* tets =
+    vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0));
+  vtkUnsignedCharArray* types = tets ? tets->GetDistinctCellTypesArray() : nullptr;
+  const bool hasTets = types && types->LookupValue(VTK_TETRA) >= 0;
+  if ((!name || !name[0]) && hasTets)
+  {
+    if (!this->ReportedNoArray)
+    {
+      vtkErrorMacro("No array to volume render: colour the display by a point or cell array "
+                    "(Coloring in the GUI, ColorBy(display, ('POINTS', name)) in Python)");
+      this->ReportedNoArray = true;
+    }
+  }
+  else
+  {
+    this->ReportedNoArray = false;
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -73,7 +73,11 @@ protected:
   /// Unstructured grids, structured grids and composites of them.
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
+  /// The superclass's, and an error (once) if no array is selected to render.
+  void UpdateMapperParameters() override;
+
   vtkPartialPreIntegrationMapper* Mapper;
+  bool ReportedNoArray = false;
 
 private:
   vtkPartialPreIntegrationRepresentation(const vtkPartialPreIntegrationRepresentation&) = delete;

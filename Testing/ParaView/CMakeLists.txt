@@ -48,3 +48,6 @@ ppi_add_paraview_test(TestParaViewState "${PPI_PVPYTHON}" TestParaViewState.py
 
 ppi_add_paraview_test(TestParaViewCellTypes "${PPI_PVPYTHON}" TestParaViewCellTypes.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+
+ppi_add_paraview_test(TestParaViewBadInput "${PPI_PVPYTHON}" TestParaViewBadInput.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")

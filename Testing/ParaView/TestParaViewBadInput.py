@@ -1,0 +1,92 @@
+"""pvpython: bad input to the "Partial Pre-Integration" representation gives a
+clear error (or nothing to draw), never a crash, and leaves it usable.
+Usage: pvpython TestParaViewBadInput.py PLUGIN.so TEMPDIR"""
+import os
+import sys
+
+import ppi_paraview as P
+from paraview import simple
+
+plugin, temp = sys.argv[1:3]
+check = P.Checks("TestParaViewBadInput")
+P.load_plugin(plugin, globals())
+messages = P.Messages()
+
+
+def render(v, name):
+    return P.screenshot(v, os.path.join(temp, "TestParaViewBadInput-%s.png" % name))
+
+
+def expect_error(what, *words):
+    errors = messages.take()
+    ok = bool(errors) and all(any(w in e for e in errors) for w in words)
+    check(ok, "%s: error %s" % (what, (errors[0].strip().splitlines()[-1] if errors else "none")))
+
+
+def expect_no_error(what):
+    errors = messages.take()
+    check(not errors, "%s: no error (%d: %s)" % (what, len(errors), errors[:2]))
+
+
+v, source, display = P.wavelet_scene(11)
+mapper = P.mapper(display)
+render(v, "start")
+expect_no_error("the default scene")
+
+# Settings the mapper does not accept: an error that names the value; the
+# mapper keeps its setting.
+display.IntegrationMode = 7
+render(v, "mode7")
+expect_error("IntegrationMode = 7", "IntegrationMode = 7", "not accepted")
+check(mapper.GetIntegrationMode() == 1, "IntegrationMode kept at %d" % mapper.GetIntegrationMode())
+for size in (1, 5000):
+    display.PsiTableSize = size
+    render(v, "psi%d" % size)
+    expect_error("PsiTableSize = %d" % size, "PsiTableSize", str(size))
+    check(mapper.GetPsiTableSize() == 512, "PsiTableSize kept at %d" % mapper.GetPsiTableSize())
+display.PsiTableSize = 512
+messages.take()
+
+# Another mapper than ours: refused, ours stays active.
+rep = P.vtk_representation(display)
+rep.SetActiveVolumeMapper("Projected tetra")
+expect_error("SetActiveVolumeMapper('Projected tetra')", "Partial Pre-Integration", "Volume")
+check(rep.GetActiveVolumeMapper().GetClassName() == "vtkPartialPreIntegrationMapper",
+      "the active mapper is still a %s" % rep.GetActiveVolumeMapper().GetClassName())
+render(v, "after")
+expect_no_error("rendering afterwards")
+
+# No scalars at all: the mapper says so.
+bare = simple.PassArrays(Input=simple.Tetrahedralize(Input=P.wavelet(11)), PointDataArrays=[],
+                         CellDataArrays=[])
+v2 = P.view()
+d2 = simple.Show(bare, v2)
+d2.SetRepresentationType(P.REPRESENTATION)
+render(v2, "noscalars")
+expect_error("a grid without scalars", "No array to volume render")
+
+# Nothing to draw: an empty grid, and a grid of triangles only.
+for name, empty in (("empty grid", simple.Threshold(Input=source, Scalars=["POINTS", "RTData"],
+                                                      LowerThreshold=1e6, UpperThreshold=2e6)),
+                    ("triangles only", simple.Tetrahedralize(Input=simple.Sphere()))):
+    empty.UpdatePipeline()
+    v3 = P.view()
+    d3 = simple.Show(empty, v3)
+    d3.SetRepresentationType(P.REPRESENTATION)
+    render(v3, name.replace(" ", "_"))
+    check(d3.Representation == P.REPRESENTATION and P.mapper(d3).GetNumberOfCellsRendered() == 0,
+          "%s (%d cells): nothing drawn" % (name, empty.GetDataInformation().GetNumberOfCells()))
+    expect_no_error(name)
+
+# Coloured triangles reach the mapper, which says it draws tetrahedra only.
+v5 = P.view()
+d5 = simple.Show(simple.Tetrahedralize(Input=simple.Sphere()), v5)
+simple.ColorBy(d5, ("POINTS", "Normals", "X"))
+d5.SetRepresentationType(P.REPRESENTATION)
+render(v5, "triangles_coloured")
+expect_error("coloured triangles", "not tetrahedra")
+
+# Polygonal data: not offered (as for the stock Volume representation).
+d4 = simple.Show(simple.Sphere(), P.view())
+check(P.REPRESENTATION not in d4.Representation.Available, "not offered for polygonal data")
+check.finish()
