@@ -11,7 +11,7 @@ APT_PACKAGES := paraview paraview-dev python3-paraview mpi-default-dev libutfcpp
   libegl-dev libgl1-mesa-dri xvfb xauth cmake ninja-build g++ python3-numpy
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test demo bench bench-quick clean
+.PHONY: all deps build test demo bench bench-quick bench-paraview clean
 
 all: build
 
@@ -47,3 +47,9 @@ bench-quick: build
 
 clean:
 	rm -rf $(BUILD)
+
+# still and interactive (LOD) frame times in ParaView (needs ../shared/data for Blunt Fin)
+bench-paraview: build
+	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python:$(CURDIR)/Testing/ParaView \
+	  $(XVFB) pvpython Testing/ParaView/bench_paraview.py \
+	  "$${PV_PLUGIN_PATH%%:*}/PartialPreIntegration.so" $(CURDIR)/../shared/data
