@@ -51,3 +51,10 @@ ppi_add_paraview_test(TestParaViewCellTypes "${PPI_PVPYTHON}" TestParaViewCellTy
 
 ppi_add_paraview_test(TestParaViewBadInput "${PPI_PVPYTHON}" TestParaViewBadInput.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+
+# Known mapper limitation: vtkPartialPreIntegrationMapper draws the volume over
+# opaque geometry in front of it (no depth test). The test passes with the stock
+# Volume representation and fails with ours; enable it once the mapper is fixed.
+ppi_add_paraview_test(TestParaViewOpaqueGeometry "${PPI_PVPYTHON}" TestParaViewOpaqueGeometry.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+set_tests_properties(TestParaViewOpaqueGeometry PROPERTIES DISABLED TRUE)
