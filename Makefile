@@ -13,7 +13,7 @@ APT_PACKAGES := paraview paraview-dev python3-paraview mpi-default-dev libutfcpp
 PPI_DATA   ?= $(CURDIR)/../shared/data
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test test-sanitize demo bench bench-quick clean pack pack-check
+.PHONY: all deps build test test-sanitize demo bench bench-quick bench-paraview clean pack pack-check
 
 all: build
 
@@ -69,3 +69,9 @@ pack-check: pack
 
 clean:
 	rm -rf $(BUILD)
+
+# still and interactive (LOD) frame times in ParaView (needs ../shared/data for Blunt Fin)
+bench-paraview: build
+	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python:$(CURDIR)/Testing/ParaView \
+	  $(XVFB) pvpython Testing/ParaView/bench_paraview.py \
+	  "$${PV_PLUGIN_PATH%%:*}/PartialPreIntegration.so" $(CURDIR)/../shared/data

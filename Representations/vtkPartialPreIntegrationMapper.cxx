@@ -335,12 +335,17 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
       I.Tetrahedralize->TetrahedraOnlyOn();
       I.Tetrahedralize->Update();
       I.TetrahedralizedTime = input->GetMTime();
-      vtkWarningMacro("The input has cells other than tetrahedra; rendering its tetrahedralization ("
-        << I.Tetrahedralize->GetOutput()->GetNumberOfCells() << " tetrahedra)");
+      if (I.Tetrahedralize->GetOutput()->GetNumberOfCells() > 0)
+      {
+        vtkWarningMacro("The input has cells other than tetrahedra; rendering its "
+                        "tetrahedralization ("
+          << I.Tetrahedralize->GetOutput()->GetNumberOfCells() << " tetrahedra)");
+      }
     }
     input = I.Tetrahedralize->GetOutput();
     if (input->GetNumberOfCells() == 0)
     {
+      vtkErrorMacro("The input has no 3D cells: nothing to volume render");
       return;
     }
   }

@@ -225,11 +225,20 @@ void main()
   vec2 scalarNearB = cellScalarNear;
 #endif
   // the cell is where all beta_k = A_k + t B_k >= 0, the view where the near plane's is
-  vec4 t = -A / B;
+  // (B = 0 would make t NaN, which must not reach the selections below: GLSL
+  // does not promise that mix() with a boolean mask ignores a NaN operand)
+  vec4 t = -A / mix(B, vec4(1.0), equal(B, vec4(0.0)));
   vec4 entering = mix(vec4(-3.0e38), t, greaterThan(B, vec4(0.0)));
   vec4 leaving = mix(vec4(3.0e38), t, lessThan(B, vec4(0.0)));
   float tIn = max(max(entering.x, entering.y), max(entering.z, entering.w));
   float tOut = min(min(leaving.x, leaving.y), min(leaving.z, leaving.w));
+  // a ray parallel to a face plane is inside only where A >= 0 (a ray exactly
+  // in a face shared by two cells reaches only the one cell rasterisation
+  // gives the pixel to)
+  if (any(bvec4(vec4(lessThan(A, vec4(0.0))) * vec4(equal(B, vec4(0.0))))))
+  {
+    discard;
+  }
   if (scalarNearB.y > 0.0)
   {
     tIn = max(tIn, -scalarNearA.y / scalarNearB.y);

@@ -71,3 +71,8 @@ add_test(NAME TestGLRedirectCoverage COMMAND "${Python3_EXECUTABLE}"
   $<TARGET_FILE:PartialPreIntegration::GLRedirect> $<TARGET_FILE:ppi-render>
   $<TARGET_FILE:PPIRenderTests> $<TARGET_FILE:ppiRenderPLOT3D> $<TARGET_FILE:ppiRenderExodus>)
 set_tests_properties(TestGLRedirectCoverage PROPERTIES LABELS "headless")
+
+# ParaView plugin tests (pvpython, pvbatch, MPI, GUI).
+if (PPI_WITH_PARAVIEW)
+  add_subdirectory(ParaView)
+endif ()

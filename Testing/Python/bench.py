@@ -323,20 +323,27 @@ def trade_plot(results, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(9, 6))
-    markers = {}
+    fig, ax = plt.subplots(figsize=(10, 6.5))
+    names = []
     for scene in results["scenes"]:
         for r in scene["renderers"]:
+            if r["renderer"] not in names:
+                names.append(r["renderer"])
+    cmap = plt.get_cmap("tab20")
+    style = {n: ("o^sv<>pPXD*hH+x"[i % 15], cmap(i % 20)) for i, n in enumerate(names)}
+    for scene in results["scenes"]:
+        if scene["tets"] < 1000:
+            continue  # single tetrahedra: no timing worth plotting
+        for r in scene["renderers"]:
             name = r["renderer"]
-            if name not in markers:
-                markers[name] = "o^sv<>pPXD*hH+x"[len(markers) % 15]
-            ax.scatter(r["median_frame_s"], max(r["error_8bit_rgb"]["rms"], 1e-6), marker=markers[name],
-                       label=name if name not in ax.get_legend_handles_labels()[1] else None)
+            marker, color = style[name]
+            ax.scatter(r["median_frame_s"], max(r["error_8bit_rgb"]["rms"], 1e-6), marker=marker, color=color,
+                       s=40, label=name if name not in ax.get_legend_handles_labels()[1] else None)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("median frame time (s)")
     ax.set_ylabel("RMS error against the exact integral (8-bit RGB)")
-    ax.set_title("Speed/accuracy trade, every scene (%s)" % results["machine"]["gl_renderer"])
+    ax.set_title("Speed/accuracy trade: one point per renderer and mesh scene (%s)" % results["machine"]["gl_renderer"])
     ax.legend(fontsize=7, loc="best")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
@@ -391,6 +398,15 @@ def quick_facts(results):
     return failures
 
 
+def replot(out):
+    """Rewrite results.md and trade.png from an existing results.json."""
+    with open(os.path.join(out, "results.json")) as f:
+        results = json.load(f)
+    with open(os.path.join(out, "results.md"), "w") as f:
+        f.write(markdown(results))
+    trade_plot(results, os.path.join(out, "trade.png"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default="build/bench")
@@ -398,7 +414,11 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--frames", type=int, default=5)
     ap.add_argument("--no-scaling", action="store_true")
+    ap.add_argument("--replot", action="store_true", help="only rewrite results.md and trade.png")
     args = ap.parse_args()
+    if args.replot:
+        replot(args.out)
+        return 0
     os.makedirs(args.out, exist_ok=True)
     results = {"date": time.strftime("%Y-%m-%d %H:%M"), "frames": args.frames, "quick": args.quick,
                "machine": {"cpu": "%s, %d cores" % (platform.processor() or platform.machine(), os.cpu_count()),

@@ -1,0 +1,190 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- ParaView's unstructured-grid volume representation with
+         vtkPartialPreIntegrationMapper as its only mapper. Everything else
+         (input handling, tetrahedralization, ordered compositing, LOD,
+         colour map, opacity function, unit distance) is inherited. -->
+    <RepresentationProxy name="PartialPreIntegrationRepresentation"
+                         class="vtkPartialPreIntegrationRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="UnstructuredGridVolumeRepresentation">
+      <Documentation short_help="Volume rendering with partial pre-integration.">
+        Volume-renders the cells of an unstructured (or structured) grid, or a
+        composite of them, by cell projection with partial pre-integration
+        (Moreland and Angel 2004): colour and attenuation vary linearly along
+        each ray segment through a cell. Non-tetrahedral cells are
+        tetrahedralized first, as by the stock Volume representation.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" override="1">
+        <DataTypeDomain name="input_type" composite_data_supported="1">
+          <DataType value="vtkUnstructuredGridBase" />
+          <DataType value="vtkStructuredGrid" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array_any" />
+        <Documentation>Set the input to the representation.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectMapper"
+                            command="SetActiveVolumeMapper"
+                            default_values="Partial Pre-Integration"
+                            number_of_elements="1"
+                            override="1"
+                            panel_visibility="never">
+        <StringListDomain name="list">
+          <String value="Partial Pre-Integration" />
+        </StringListDomain>
+        <Documentation>This representation always renders with
+        vtkPartialPreIntegrationMapper; the stock mappers belong to the
+        Volume representation.</Documentation>
+      </StringVectorProperty>
+
+      <!-- The mapper's settings: one block each, forwarded by
+           vtkPartialPreIntegrationRepresentation::Set<Name>, and one
+           <Property> line in the "Partial Pre-Integration" group below. -->
+      <IntVectorProperty name="IntegrationMode"
+                         label="Integration Mode"
+                         command="SetIntegrationMode"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Average" />
+          <Entry value="1" text="Partial Pre-Integration" />
+          <Entry value="2" text="Exact" />
+        </EnumerationDomain>
+        <Documentation>How the volume rendering integral is evaluated along
+        each ray segment through a cell. Average: one colour and attenuation
+        per segment, the mean of its two ends (fast, blurs strong gradients).
+        Partial Pre-Integration: colour and attenuation vary linearly along the
+        segment; the integral comes from a precomputed Psi table (accurate for
+        any optical depth). Exact: the same integral with Psi in closed form
+        per fragment (no table; slower, the accuracy ceiling).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PsiTableSize"
+                         label="Psi Table Size"
+                         command="SetPsiTableSize"
+                         number_of_elements="1"
+                         default_values="512"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="2" max="4096" />
+        <Documentation>Size N of the N x N Psi table used by Partial
+        Pre-Integration (float texture, 4 N^2 bytes). The default 512 keeps the
+        table's error in Psi below 7e-5; larger tables are more accurate and
+        use more GPU memory. Ignored in Average mode.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitAtTransferFunctionNodes"
+                         label="Split At Transfer Function Nodes"
+                         command="SetSplitAtTransferFunctionNodes"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Split each ray segment at every colour and opacity
+        node it crosses and integrate the pieces separately: exact for
+        piecewise-linear transfer functions, so narrow opacity peaks inside
+        cells are not lost. Costs time only where nodes cut cells.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AttenuationConvention"
+                         label="Attenuation Convention"
+                         command="SetAttenuationConvention"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Linear (unstructured grids)" />
+          <Entry value="1" text="Logarithmic (image data)" />
+        </EnumerationDomain>
+        <Documentation>How opacity becomes attenuation per unit length.
+        Linear: opacity / unit distance, as ParaView's other unstructured-grid
+        volume mappers. Logarithmic: -ln(1 - opacity) / unit distance, what
+        image-data volume rendering implies, so one transfer function looks the
+        same on image data and on this grid; opacity 1 is opaque.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DepthSortMode"
+                         label="Visibility Order"
+                         command="SetDepthSortMode"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Cell Centre" />
+          <Entry value="1" text="Power Distance" />
+          <Entry value="2" text="Topological" />
+        </EnumerationDomain>
+        <Documentation>How cells are ordered back to front each frame.
+        Topological (default): face neighbours in order (exact for convex
+        meshes), power distance elsewhere. Power Distance: circumsphere power
+        distance (exact for Delaunay meshes). Cell Centre: the distance of each
+        cell's centre, as ParaView's Projected Tetra.</Documentation>
+      </IntVectorProperty>
+      <!-- end of PartialPreIntegrationRepresentation -->
+    </RepresentationProxy>
+
+    <!-- "Partial Pre-Integration" in the Representation list of unstructured
+         grids and of structured grids (and of composites of them): the two
+         Extension blocks are the same but for their name. The sub-proxy
+         shares the stock volume representation's properties (colour map,
+         opacity function, Scalar Opacity Unit Distance, ...; ParaView's sharing
+         is one way, stock to ours) so that switching between "Volume" and
+         "Partial Pre-Integration" keeps them. The stock "Volume Rendering"
+         group is shown for "Volume" only, so our group shows the unit
+         distance too (as PPIScalarOpacityUnitDistance). -->
+    <Extension name="UnstructuredGridRepresentation">
+      <RepresentationType subproxy="PartialPreIntegrationRepresentation"
+                          text="Partial Pre-Integration" />
+      <SubProxy>
+        <Proxy name="PartialPreIntegrationRepresentation"
+               proxygroup="representations"
+               proxyname="PartialPreIntegrationRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="SelectMapper" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Partial Pre-Integration">
+            <Property name="IntegrationMode" />
+            <Property name="PsiTableSize" />
+            <Property name="SplitAtTransferFunctionNodes" />
+            <Property name="AttenuationConvention" />
+            <Property name="DepthSortMode" />
+            <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Partial Pre-Integration" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+    <Extension name="StructuredGridRepresentation">
+      <RepresentationType subproxy="PartialPreIntegrationRepresentation"
+                          text="Partial Pre-Integration" />
+      <SubProxy>
+        <Proxy name="PartialPreIntegrationRepresentation"
+               proxygroup="representations"
+               proxyname="PartialPreIntegrationRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="SelectMapper" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Partial Pre-Integration">
+            <Property name="IntegrationMode" />
+            <Property name="PsiTableSize" />
+            <Property name="SplitAtTransferFunctionNodes" />
+            <Property name="AttenuationConvention" />
+            <Property name="DepthSortMode" />
+            <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Partial Pre-Integration" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>
