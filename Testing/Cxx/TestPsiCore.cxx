@@ -50,6 +50,13 @@ int main(int argc, char* argv[])
   }
   // 1. Psi and zeta against the 20-digit vectors.
   auto psiRows = ReadCsv(argv[1]);
+  auto segRows = ReadCsv(argv[2]);
+  if (psiRows.size() != 526 || segRows.size() != 200)
+  {
+    std::printf("FAIL: expected 526 Psi and 200 segment vectors, read %zu and %zu from %s, %s\n",
+      psiRows.size(), segRows.size(), argv[1], argv[2]);
+    return 1;
+  }
   double worstPsi = 0;
   for (const auto& r : psiRows)
   {
@@ -74,7 +81,6 @@ int main(int argc, char* argv[])
   std::printf("Psi: %zu vectors, worst relative error %.3g (bound 1e-12)\n", psiRows.size(), worstPsi);
 
   // 2. Segment colour and alpha against direct quadrature.
-  auto segRows = ReadCsv(argv[2]);
   double worstColor = 0, worstAlpha = 0;
   for (const auto& r : segRows)
   {
