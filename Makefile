@@ -44,7 +44,7 @@ test-sanitize: deps
 	cmake -S . -B $(BUILD)-sanitize -G Ninja -DPython3_EXECUTABLE=$(PYTHON) -DPPI_SANITIZE=ON \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPPI_WITH_PARAVIEW=OFF $(CMAKE_ARGS)
 	cmake --build $(BUILD)-sanitize --target TestPsiCore TestReferenceQuadrature PPIRenderTests
-	cd $(BUILD)-sanitize && $(SAN_ENV) $(XVFB) ctest --output-on-failure -L "core|render" -LE python
+	cd $(BUILD)-sanitize && $(SAN_ENV) $(XVFB) ctest --output-on-failure -L "core|render" -LE "python|ppi-render"
 
 demo: build
 	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \

@@ -157,6 +157,9 @@ public:
   bool Valid = false;
 
   TextureBuffer PointTB, TetTB, OrderTB, CellScalarTB, NodePositionTB, NodeValueTB;
+  TextureBuffer PointValueTB, PointNodeTB; // the function at each point (or cell), its node indices
+  std::vector<float> PointValues;
+  std::vector<uint32_t> PointNodes;
   vtkNew<vtkTextureObject> PsiTexture;
   vtkNew<vtkTextureObject> DepthTexture; // opaque geometry's depth, this viewport
   int DepthSize[2] = { 0, 0 };
@@ -178,6 +181,8 @@ public:
       this->CellScalarTB.Release();
       this->NodePositionTB.Release();
       this->NodeValueTB.Release();
+      this->PointValueTB.Release();
+      this->PointNodeTB.Release();
     }
     this->PsiTexture->ReleaseGraphicsResources(win);
     this->DepthTexture->ReleaseGraphicsResources(win);
@@ -649,6 +654,27 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     }
     I.NodePositionTB.Upload(positions, GL_R32F);
     I.NodeValueTB.Upload(values, GL_RGBA32F);
+    // the function at every point (cell data: every cell), with the index of
+    // the first node > s and >= s, so the geometry shader needs no search
+    const size_t nv = I.CellData ? I.CellScalars.size() : I.Points.size() / 4;
+    I.PointValues.resize(4 * nv);
+    I.PointNodes.resize(2 * nv);
+    for (size_t i = 0; i < nv; ++i)
+    {
+      const float sf = I.CellData ? I.CellScalars[i] : I.Points[4 * i + 3];
+      const std::array<double, 4> v = I.TF.Evaluate(sf);
+      for (int c = 0; c < 4; ++c)
+      {
+        I.PointValues[4 * i + c] = static_cast<float>(std::min(v[c], 1e30));
+      }
+      // in float, as the shader compares float scalars with float nodes
+      I.PointNodes[2 * i] = static_cast<uint32_t>(
+        std::upper_bound(positions.begin(), positions.end(), sf) - positions.begin());
+      I.PointNodes[2 * i + 1] = static_cast<uint32_t>(
+        std::lower_bound(positions.begin(), positions.end(), sf) - positions.begin());
+    }
+    I.PointValueTB.Upload(I.PointValues, GL_RGBA32F);
+    I.PointNodeTB.Upload(I.PointNodes, GL_RG32UI);
     I.TransferFunctionDomain[0] = lo;
     I.TransferFunctionDomain[1] = hi;
     I.TransferFunctionSamples = this->TransferFunctionSize;
@@ -889,6 +915,10 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     const float nearf[4] = { static_cast<float>(nearPlane[0]), static_cast<float>(nearPlane[1]),
       static_cast<float>(nearPlane[2]), static_cast<float>(nearPlane[3]) };
     prog->SetUniform4f("nearPlaneVC", nearf);
+    I.PointValueTB.Activate(win);
+    prog->SetUniformi("pointValueTexture", I.PointValueTB.Unit);
+    I.PointNodeTB.Activate(win);
+    prog->SetUniformi("pointNodeTexture", I.PointNodeTB.Unit);
     I.NodePositionTB.Activate(win);
     prog->SetUniformi("nodePositions", I.NodePositionTB.Unit);
     I.NodeValueTB.Activate(win);
@@ -948,6 +978,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     }
     I.NodeValueTB.Deactivate(win);
     I.NodePositionTB.Deactivate(win);
+    I.PointNodeTB.Deactivate(win);
+    I.PointValueTB.Deactivate(win);
     if (opaque)
     {
       I.DepthTexture->Deactivate();

@@ -13,9 +13,8 @@ uniform usamplerBuffer orderTexture; // cell ids, back to front
 #ifdef PPI_CELL_SCALARS
 uniform samplerBuffer cellScalarTexture;
 #endif
-uniform samplerBuffer nodePositions; // sorted scalar values of the transfer-function nodes
-uniform samplerBuffer nodeValues;    // rgb, tau at each node
-uniform int nodeCount;
+uniform samplerBuffer pointValueTexture; // rgb, tau of the transfer function at each point (cell: per cell)
+uniform usamplerBuffer pointNodeTexture; // per point: first node > s, first node >= s
 uniform mat4 MCVCMatrix; // model (re-centred) to view
 uniform mat4 VCDCMatrix; // view to clip
 uniform vec3 eyeVC;      // perspective: the eye; parallel: the direction of view
@@ -40,63 +39,6 @@ out vec4 faceValue;
 flat out vec2 cellScalarNear; // the scalar and the near plane
 out vec2 faceScalarNear;
 flat out ivec2 nodeRange;   // the nodes strictly inside the cell's scalar range
-
-// index of the first node with position > s (nodeCount if none)
-int upperBound(float s)
-{
-  int lo = 0;
-  int hi = nodeCount;
-  while (lo < hi)
-  {
-    int mid = (lo + hi) / 2;
-    if (texelFetch(nodePositions, mid).r > s)
-    {
-      hi = mid;
-    }
-    else
-    {
-      lo = mid + 1;
-    }
-  }
-  return lo;
-}
-
-// index of the first node with position >= s
-int lowerBound(float s)
-{
-  int lo = 0;
-  int hi = nodeCount;
-  while (lo < hi)
-  {
-    int mid = (lo + hi) / 2;
-    if (texelFetch(nodePositions, mid).r >= s)
-    {
-      hi = mid;
-    }
-    else
-    {
-      lo = mid + 1;
-    }
-  }
-  return lo;
-}
-
-// the piecewise-linear transfer function, exactly
-vec4 transferFunction(float s)
-{
-  int upper = upperBound(s);
-  if (upper == 0)
-  {
-    return texelFetch(nodeValues, 0);
-  }
-  if (upper >= nodeCount)
-  {
-    return texelFetch(nodeValues, nodeCount - 1);
-  }
-  float x0 = texelFetch(nodePositions, upper - 1).r;
-  float x1 = texelFetch(nodePositions, upper).r;
-  return mix(texelFetch(nodeValues, upper - 1), texelFetch(nodeValues, upper), (s - x0) / (x1 - x0));
-}
 
 void main()
 {
@@ -132,7 +74,7 @@ void main()
     return; // no defined value: not rendered
   }
   vec4 S = vec4(0.0, 0.0, 0.0, cellScalar);
-  vec4 value = transferFunction(cellScalar);
+  vec4 value = texelFetch(pointValueTexture, cell);
   mat4 values = mat4(value, value, value, value);
   ivec2 inside = ivec2(0, 0);
 #else
@@ -145,11 +87,15 @@ void main()
   // Between nodes the transfer function is linear, and so are colour and
   // attenuation over a cell that no node cuts: the corner values then give
   // them anywhere in the cell. Cells that nodes cut are split per fragment.
-  mat4 values = mat4(transferFunction(p[0].w), transferFunction(p[1].w),
-    transferFunction(p[2].w), transferFunction(p[3].w));
-  float lo = min(min(p[0].w, p[1].w), min(p[2].w, p[3].w));
-  float hi = max(max(p[0].w, p[1].w), max(p[2].w, p[3].w));
-  ivec2 inside = ivec2(upperBound(lo), lowerBound(hi));
+  // (evaluated per point on the CPU whenever the function or the scalars change)
+  mat4 values = mat4(texelFetch(pointValueTexture, int(ids.x)), texelFetch(pointValueTexture, int(ids.y)),
+    texelFetch(pointValueTexture, int(ids.z)), texelFetch(pointValueTexture, int(ids.w)));
+  uvec2 n0 = texelFetch(pointNodeTexture, int(ids.x)).xy;
+  uvec2 n1 = texelFetch(pointNodeTexture, int(ids.y)).xy;
+  uvec2 n2 = texelFetch(pointNodeTexture, int(ids.z)).xy;
+  uvec2 n3 = texelFetch(pointNodeTexture, int(ids.w)).xy;
+  // nodes strictly inside (min s, max s): from the first node > min to the first >= max
+  ivec2 inside = ivec2(int(min(min(n0.x, n1.x), min(n2.x, n3.x))), int(max(max(n0.y, n1.y), max(n2.y, n3.y))));
 #endif
   mat4 bary = mat4(B[0], B[1], B[2], B[3]);
   mat4 scalarNear = mat4(S, nearPlaneVC, vec4(0.0), vec4(0.0));
