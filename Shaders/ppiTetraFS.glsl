@@ -228,8 +228,15 @@ void main()
   // (B = 0 would make t NaN, which must not reach the selections below: GLSL
   // does not promise that mix() with a boolean mask ignores a NaN operand)
   vec4 t = -A / mix(B, vec4(1.0), equal(B, vec4(0.0)));
-  vec4 entering = mix(vec4(-3.0e38), t, greaterThan(B, vec4(0.0)));
-  vec4 leaving = mix(vec4(3.0e38), t, lessThan(B, vec4(0.0)));
+#ifdef PPI_PERSPECTIVE
+  // the eye exactly in a face plane (A = 0): the ray runs in that plane or
+  // leaves it at the eye, behind the near plane: the plane says nothing
+  bvec4 usable = notEqual(A, vec4(0.0));
+#else
+  bvec4 usable = bvec4(true);
+#endif
+  vec4 entering = mix(vec4(-3.0e38), t, bvec4(vec4(greaterThan(B, vec4(0.0))) * vec4(usable)));
+  vec4 leaving = mix(vec4(3.0e38), t, bvec4(vec4(lessThan(B, vec4(0.0))) * vec4(usable)));
   float tIn = max(max(entering.x, entering.y), max(entering.z, entering.w));
   float tOut = min(min(leaving.x, leaving.y), min(leaving.z, leaving.w));
   // a ray parallel to a face plane is inside only where A >= 0 (a ray exactly

@@ -103,6 +103,23 @@ void main()
   // A: at the eye, for the whole cell
   vec4 eye4 = vec4(eyeVC, 1.0);
   vec4 baryA = eye4 * bary;
+  // An eye exactly in a face plane (an axis-aligned camera on a grid plane)
+  // must give exactly A = 0 for that face in both cells that share it, so a
+  // ray in that plane is never claimed by neither or both: decide it with the
+  // face's corners in a canonical order (by point id), which both cells
+  // evaluate identically; elsewhere keep the more accurate plane value.
+  uint pid[4] = uint[4](ids.x, ids.y, ids.z, ids.w);
+  for (int k = 0; k < 4; ++k)
+  {
+    int a = (k + 1) % 4, b = (k + 2) % 4, c = (k + 3) % 4;
+    if (pid[a] > pid[b]) { int t = a; a = b; b = t; }
+    if (pid[b] > pid[c]) { int t = b; b = c; c = t; }
+    if (pid[a] > pid[b]) { int t = a; a = b; b = t; }
+    if (dot(v[a] - eyeVC, cross(v[b] - eyeVC, v[c] - eyeVC)) == 0.0)
+    {
+      baryA[k] = 0.0;
+    }
+  }
   vec4 valueA = values * baryA;
   vec2 scalarNearA = (eye4 * scalarNear).xy;
 #else

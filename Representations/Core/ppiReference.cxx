@@ -330,19 +330,31 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
             double A[4] = { 0, 0, 0, 0 }, B[4] = { 0, 0, 0, 0 };
             for (int q = 0; q < 4 && tin < tout; ++q)
             {
-              A[q] = g[4 * q] * o[0] + g[4 * q + 1] * o[1] + g[4 * q + 2] * o[2] + g[4 * q + 3];
-              B[q] = g[4 * q] * d[0] + g[4 * q + 1] * d[1] + g[4 * q + 2] * d[2];
-              if (B[q] > 0)
+              const double* gq = &g[4 * q];
+              A[q] = gq[0] * o[0] + gq[1] * o[1] + gq[2] * o[2] + gq[3];
+              B[q] = gq[0] * d[0] + gq[1] * d[1] + gq[2] * d[2];
+              // a ray (numerically) in the face plane: a face shared by two
+              // cells must count once, for the cell whose gradient of beta_q is
+              // lexicographically positive (the GPU's rasteriser picks one too)
+              const double gn = std::abs(gq[0]) + std::abs(gq[1]) + std::abs(gq[2]);
+              const double on = std::abs(o[0]) + std::abs(o[1]) + std::abs(o[2]);
+              const double dn = std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]);
+              const double tolB = 1e-12 * gn * dn, tolA = 1e-12 * (gn * on + std::abs(gq[3]));
+              if (std::abs(B[q]) <= tolB)
+              {
+                const bool positive = gq[0] > 0 || (gq[0] == 0 && (gq[1] > 0 || (gq[1] == 0 && gq[2] > 0)));
+                if (A[q] < -tolA || (A[q] <= tolA && !positive))
+                {
+                  tout = -1.0;
+                }
+              }
+              else if (B[q] > 0)
               {
                 tin = std::max(tin, -A[q] / B[q]);
               }
-              else if (B[q] < 0)
+              else
               {
                 tout = std::min(tout, -A[q] / B[q]);
-              }
-              else if (A[q] < 0)
-              {
-                tout = -1.0;
               }
             }
             if (!(tout > tin))
