@@ -188,39 +188,56 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
       }
     }
   }
-  // Kahn's algorithm, the free cell first in priority order first
+  // Kahn's algorithm, the free cell first in priority order first. Free cells
+  // ahead of the scan position are only flagged (the scan finds them); a heap
+  // holds just those freed behind it. When the priority order is nearly
+  // consistent with adjacency (power distance on well-shaped meshes), the
+  // heap stays almost empty and the pass is linear.
   order.clear();
   order.reserve(n);
   this->Heap.clear();
   auto later = [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; };
-  for (size_t c = 0; c < n; ++c)
-  {
-    if (this->InDegree[c] == 0)
+  size_t scan = 0;  // priority position: every free cell ahead of it is flagged free
+  size_t oldest = 0; // priority position of the first cell not yet output
+  size_t cycles = 0;
+  auto release = [&](uint32_t c) {
+    if (this->Rank[c] < scan)
     {
-      this->Heap.push_back(static_cast<uint32_t>(c));
+      this->Heap.push_back(c);
+      std::push_heap(this->Heap.begin(), this->Heap.end(), later);
     }
-  }
-  std::make_heap(this->Heap.begin(), this->Heap.end(), later);
-  size_t cycles = 0, scan = 0;
+  };
   while (order.size() < n)
   {
-    if (this->Heap.empty())
+    // the first free cell at or after the scan position
+    while (scan < n && this->InDegree[priority[scan]] != 0)
+    {
+      ++scan;
+    }
+    uint32_t c;
+    if (!this->Heap.empty() && (scan >= n || this->Rank[this->Heap.front()] < scan))
+    {
+      std::pop_heap(this->Heap.begin(), this->Heap.end(), later);
+      c = this->Heap.back();
+      this->Heap.pop_back();
+    }
+    else if (scan < n)
+    {
+      c = priority[scan++];
+    }
+    else
     {
       // a cycle (or a face-sharing inconsistency): release the farthest cell left
-      while (this->InDegree[priority[scan]] < 0)
+      while (this->InDegree[priority[oldest]] < 0)
       {
-        ++scan;
+        ++oldest;
       }
-      this->InDegree[priority[scan]] = 0;
-      this->Heap.push_back(priority[scan]);
+      c = priority[oldest];
       ++cycles;
     }
-    std::pop_heap(this->Heap.begin(), this->Heap.end(), later);
-    const uint32_t c = this->Heap.back();
-    this->Heap.pop_back();
     if (this->InDegree[c] < 0)
     {
-      continue; // released by a cycle break and reached again
+      continue;
     }
     this->InDegree[c] = -1; // done
     order.push_back(c);
@@ -231,8 +248,7 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
         const int32_t nb = neighbors[4 * c + k];
         if (this->InDegree[nb] > 0 && --this->InDegree[nb] == 0)
         {
-          this->Heap.push_back(static_cast<uint32_t>(nb));
-          std::push_heap(this->Heap.begin(), this->Heap.end(), later);
+          release(static_cast<uint32_t>(nb));
         }
       }
     }
