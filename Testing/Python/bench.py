@@ -415,8 +415,20 @@ def main():
     ap.add_argument("--frames", type=int, default=5)
     ap.add_argument("--no-scaling", action="store_true")
     ap.add_argument("--replot", action="store_true", help="only rewrite results.md and trade.png")
+    ap.add_argument("--scaling-only", action="store_true",
+                    help="rerun only the scaling series into an existing results.json")
     args = ap.parse_args()
     if args.replot:
+        replot(args.out)
+        return 0
+    if args.scaling_only:
+        path = os.path.join(args.out, "results.json")
+        with open(path) as f:
+            results = json.load(f)
+        results["scaling"] = scaling(args.frames, False)
+        results["scaling_date"] = time.strftime("%Y-%m-%d %H:%M")
+        with open(path, "w") as f:
+            json.dump(results, f, indent=1)
         replot(args.out)
         return 0
     os.makedirs(args.out, exist_ok=True)
