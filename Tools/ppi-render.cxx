@@ -129,12 +129,17 @@ struct MapperOption
 const std::vector<MapperOption>& MapperOptions()
 {
   static const std::vector<MapperOption> options = {
-    { "--mode", "partial|average",
-      "segment integration: partial pre-integration (default) or the average (Shirley-Tuchman)",
+    { "--mode", "partial|exact|average",
+      "segment integration: partial pre-integration with the Psi table (default), with Psi "
+      "in closed form (exact), or the average (Shirley-Tuchman)",
       [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
         if (v == "partial")
         {
           m->SetIntegrationModeToPartialPreIntegration();
+        }
+        else if (v == "exact")
+        {
+          m->SetIntegrationModeToExact();
         }
         else if (v == "average")
         {
@@ -142,7 +147,50 @@ const std::vector<MapperOption>& MapperOptions()
         }
         else
         {
-          throw UsageError{ flag + " must be partial or average, not '" + v + "'" };
+          throw UsageError{ flag + " must be partial, exact or average, not '" + v + "'" };
+        }
+      } },
+    { "--split", "on|off", "split segments at transfer-function nodes (default on)",
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
+        if (v != "on" && v != "off")
+        {
+          throw UsageError{ flag + " must be on or off, not '" + v + "'" };
+        }
+        m->SetSplitAtTransferFunctionNodes(v == "on");
+      } },
+    { "--attenuation", "linear|logarithmic",
+      "opacity to attenuation: opacity/unit distance (default) or -ln(1-opacity)/unit distance",
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
+        if (v == "linear")
+        {
+          m->SetAttenuationConventionToLinear();
+        }
+        else if (v == "logarithmic")
+        {
+          m->SetAttenuationConventionToLogarithmic();
+        }
+        else
+        {
+          throw UsageError{ flag + " must be linear or logarithmic, not '" + v + "'" };
+        }
+      } },
+    { "--order", "topological|power|centroid", "visibility order (default topological)",
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
+        if (v == "topological")
+        {
+          m->SetDepthSortModeToTopological();
+        }
+        else if (v == "power")
+        {
+          m->SetDepthSortModeToPowerDistance();
+        }
+        else if (v == "centroid")
+        {
+          m->SetDepthSortModeToCentroid();
+        }
+        else
+        {
+          throw UsageError{ flag + " must be topological, power or centroid, not '" + v + "'" };
         }
       } },
     { "--psi-table", "N", "Psi table size N x N, 2..4096 (default 512)",
