@@ -125,7 +125,7 @@ def error_test(ppi_render, outdir, data):
         ([spx, "-o", png, "--size"], 2, "needs a value"),
         ([spx, "-o", png, "--size", "0x10"], 2, "--size"),
         ([spx, "-o", png, "--context", "vulkan"], 2, "--context"),
-        ([spx, "-o", png, "--mode", "exact"], 2, "--mode"),
+        ([spx, "-o", png, "--mode", "fastest"], 2, "--mode"),
         ([spx, "-o", png, "--psi-table", "1"], 2, "--psi-table"),
         ([spx, "-o", png, "--view-angle", "abc"], 2, "expects a number"),
         ([spx, "-o", png, "--tf", bad_tf, "--preset", "hot"], 2, "exclude each other"),
