@@ -48,7 +48,8 @@ set(ppi_warnings -Wall -Wextra)
 add_library(PPICore STATIC
   Representations/Core/ppiPsi.cxx
   Representations/Core/ppiReference.cxx
-  Representations/Core/ppiSort.cxx)
+  Representations/Core/ppiSort.cxx
+  Representations/Core/ppiTetra.cxx)
 target_include_directories(PPICore PUBLIC "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>")
 target_link_libraries(PPICore PUBLIC Threads::Threads)
 target_compile_options(PPICore PRIVATE ${ppi_warnings})

@@ -2,6 +2,7 @@
 
 #include "ppiPsi.h"
 #include "ppiSort.h"
+#include "ppiTetra.h"
 #include "ppiVTKTransferFunction.h"
 
 #include "vtkCamera.h"
@@ -408,24 +409,18 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
         ++skipped;
         continue;
       }
-      // skip zero-volume cells: their integral is zero
+      // re-centred corners; zero-volume cells are skipped (their integral is zero)
       double q[4][3];
       for (int k = 0; k < 4; ++k)
       {
         pts->GetPoint(ids[k], q[k]);
-      }
-      double e[3][3];
-      for (int k = 0; k < 3; ++k)
-      {
         for (int j = 0; j < 3; ++j)
         {
-          e[k][j] = q[k + 1][j] - q[0][j];
+          q[k][j] -= I.Center[j];
         }
       }
-      const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-        e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-        e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-      if (!(std::abs(det) > 0) || !std::isfinite(det))
+      double g[16], centre[3], power;
+      if (ppi::TetHalfSpaces(q, g) == 0.0 || !ppi::TetPowerSphere(q, centre, power))
       {
         continue;
       }
@@ -435,73 +430,11 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
       }
       for (int j = 0; j < 3; ++j)
       {
-        I.Centroids.push_back(static_cast<float>(
-          0.25 * (q[0][j] + q[1][j] + q[2][j] + q[3][j]) - I.Center[j]));
+        I.Centroids.push_back(static_cast<float>(0.25 * (q[0][j] + q[1][j] + q[2][j] + q[3][j])));
+        I.Spheres.push_back(centre[j]);
       }
-      // circumsphere: 2 e_k . c = |e_k|^2 (c relative to corner 0), Cramer's rule
-      {
-        double rhs[3], cc[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          rhs[k] = 0.5 * (e[k][0] * e[k][0] + e[k][1] * e[k][1] + e[k][2] * e[k][2]);
-        }
-        for (int j = 0; j < 3; ++j)
-        {
-          double m[3][3];
-          for (int k = 0; k < 3; ++k)
-          {
-            for (int l = 0; l < 3; ++l)
-            {
-              m[k][l] = l == j ? rhs[k] : e[k][l];
-            }
-          }
-          cc[j] = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                    m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) /
-            det;
-        }
-        // re-centred circumcentre c = p0 + cc, and |c|^2 - r^2 = |p0|^2 + 2 p0.cc
-        // (r = |cc|), which stays moderate for the huge spheres of slivers
-        double power = 0;
-        for (int j = 0; j < 3; ++j)
-        {
-          const double p0 = q[0][j] - I.Center[j];
-          I.Spheres.push_back(p0 + cc[j]);
-          power += p0 * (p0 + 2.0 * cc[j]);
-        }
-        I.Spheres.push_back(power);
-      }
-      // barycentric half-spaces (re-centred): rows of the inverse edge matrix
-      {
-        const double c0[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
-          e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
-        const double c1[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
-          e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
-        const double c2[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
-          e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
-        const double* rows[3] = { c0, c1, c2 };
-        double g[4][4];
-        for (int k = 1; k < 4; ++k)
-        {
-          g[k][3] = 0;
-          for (int j = 0; j < 3; ++j)
-          {
-            g[k][j] = rows[k - 1][j] / det;
-            g[k][3] -= g[k][j] * (q[0][j] - I.Center[j]);
-          }
-        }
-        for (int j = 0; j < 4; ++j)
-        {
-          g[0][j] = (j == 3 ? 1.0 : 0.0) - g[1][j] - g[2][j] - g[3][j];
-        }
-        for (int k = 0; k < 4; ++k)
-        {
-          for (int j = 0; j < 4; ++j)
-          {
-            I.Planes.push_back(static_cast<float>(g[k][j]));
-          }
-        }
-      }
+      I.Spheres.push_back(power);
+      I.Planes.insert(I.Planes.end(), g, g + 16);
       I.CellIds.push_back(c);
     }
     (void)skipped; // the input is all tetrahedra here

@@ -1,6 +1,7 @@
 #include "ppiReference.h"
 
 #include "ppiPsi.h"
+#include "ppiTetra.h"
 
 #include <algorithm>
 #include <atomic>
@@ -172,25 +173,18 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
     {
       p[k] = mesh.Points + 3 * ids[k];
     }
-    double e[3][3];
-    for (int k = 0; k < 3; ++k)
+    double corners[4][3];
+    for (int k = 0; k < 4; ++k)
     {
       for (int c = 0; c < 3; ++c)
       {
-        e[k][c] = p[k + 1][c] - p[0][c];
+        corners[k][c] = p[k][c];
       }
     }
-    // rows of inverse of [e1 e2 e3] (columns) = cross products / det
-    const double c0[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1], e[1][2] * e[2][0] - e[1][0] * e[2][2],
-      e[1][0] * e[2][1] - e[1][1] * e[2][0] };
-    const double c1[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1], e[2][2] * e[0][0] - e[2][0] * e[0][2],
-      e[2][0] * e[0][1] - e[2][1] * e[0][0] };
-    const double c2[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
-      e[0][0] * e[1][1] - e[0][1] * e[1][0] };
-    const double det = e[0][0] * c0[0] + e[0][1] * c0[1] + e[0][2] * c0[2];
     std::array<int, 4>& box = boxes[t];
     box = { 1, 0, 1, 0 };
-    if (!(std::abs(det) > 0) || !std::isfinite(det))
+    std::array<double, 16>& g = planes[t];
+    if (TetHalfSpaces(corners, g.data()) == 0.0)
     {
       continue; // zero volume: contributes nothing
     }
@@ -202,22 +196,6 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
     if (!finiteField)
     {
       continue; // NaN or infinite scalars: not rendered (as the mapper does)
-    }
-    std::array<double, 16>& g = planes[t];
-    const double* rows[3] = { c0, c1, c2 };
-    for (int k = 1; k < 4; ++k)
-    {
-      double off = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        g[4 * k + c] = rows[k - 1][c] / det;
-        off -= g[4 * k + c] * p[0][c];
-      }
-      g[4 * k + 3] = off;
-    }
-    for (int c = 0; c < 4; ++c)
-    {
-      g[c] = (c == 3 ? 1.0 : 0.0) - g[4 + c] - g[8 + c] - g[12 + c];
     }
     double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
     bool behind = false;
