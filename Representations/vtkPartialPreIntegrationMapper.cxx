@@ -152,13 +152,13 @@ public:
   bool NeedsSplit = false;       // some node strictly inside some cell's scalar range
   bool ConstantTau = false;      // one attenuation everywhere
   int TransferFunctionSamples = 0;
-  double TransferFunctionDomain[2] = { 0, 1 };
   int PsiTextureSize = 0;
   vtkOpenGLRenderWindow* Context = nullptr;
   bool Valid = false;
 
   TextureBuffer PointTB, TetTB, OrderTB, CellScalarTB, NodePositionTB, NodeValueTB;
   TextureBuffer PointValueTB, PointNodeTB; // the function at each point (or cell), its node indices
+  std::vector<float> NodePositions, NodeValues; // the transfer function's nodes, as uploaded
   std::vector<float> PointValues;
   std::vector<uint32_t> PointNodes;
   vtkNew<vtkTextureObject> PsiTexture;
@@ -397,17 +397,15 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     I.Planes.clear();
     I.Neighbors.clear();
     I.CellIds.clear();
-    vtkIdType skipped = 0;
     const vtkIdType nc = input->GetNumberOfCells();
     vtkIdType npts;
     const vtkIdType* ids;
     for (vtkIdType c = 0; c < nc; ++c)
     {
       input->GetCellPoints(c, npts, ids);
-      if (input->GetCellType(c) != VTK_TETRA || npts != 4)
+      if (npts != 4)
       {
-        ++skipped;
-        continue;
+        continue; // cannot happen: the input is all tetrahedra here
       }
       // re-centred corners; zero-volume cells are skipped (their integral is zero)
       double q[4][3];
@@ -437,7 +435,6 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
       I.Planes.insert(I.Planes.end(), g, g + 16);
       I.CellIds.push_back(c);
     }
-    (void)skipped; // the input is all tetrahedra here
     I.GeometryTime = geometryTime;
   }
   if (scalarsChanged)
@@ -531,22 +528,47 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     {
       I.ConstantTau = I.ConstantTau && v[3] == I.TF.Values.front()[3];
     }
-    // does a node fall strictly inside some cell's scalar range?
-    I.NeedsSplit = false;
-    if (!I.CellData && nodes.size() > 0)
+    // the nodes in float as the GPU sees them, the function at every point
+    // (cell data: every cell) and, per point, the first node > s and >= s:
+    // the nodes strictly inside a cell's range are [min of the first, max of
+    // the second), the rule the geometry shader applies per cell
+    I.NodePositions.assign(nodes.begin(), nodes.end());
+    I.NodeValues.clear();
+    for (const auto& v : I.TF.Values)
     {
-      for (size_t c = 0; c < I.Tets.size() && !I.NeedsSplit; c += 4)
+      for (int c = 0; c < 4; ++c)
       {
-        float lo = I.Points[4 * I.Tets[c] + 3], hi = lo;
-        for (int k = 1; k < 4; ++k)
-        {
-          const float v = I.Points[4 * I.Tets[c + k] + 3];
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-        }
-        const auto it = std::upper_bound(nodes.begin(), nodes.end(), static_cast<double>(lo));
-        I.NeedsSplit = it != nodes.end() && *it < hi;
+        I.NodeValues.push_back(static_cast<float>(std::min(v[c], 1e30)));
       }
+    }
+    const std::vector<float>& positions = I.NodePositions;
+    const size_t nv = I.CellData ? I.CellScalars.size() : I.Points.size() / 4;
+    I.PointValues.resize(4 * nv);
+    I.PointNodes.resize(2 * nv);
+    for (size_t i = 0; i < nv; ++i)
+    {
+      const float sf = I.CellData ? I.CellScalars[i] : I.Points[4 * i + 3];
+      const std::array<double, 4> v = I.TF.Evaluate(sf);
+      for (int c = 0; c < 4; ++c)
+      {
+        I.PointValues[4 * i + c] = static_cast<float>(std::min(v[c], 1e30));
+      }
+      I.PointNodes[2 * i] = static_cast<uint32_t>(
+        std::upper_bound(positions.begin(), positions.end(), sf) - positions.begin());
+      I.PointNodes[2 * i + 1] = static_cast<uint32_t>(
+        std::lower_bound(positions.begin(), positions.end(), sf) - positions.begin());
+    }
+    // does a node cut some cell? (then the split loop is compiled in)
+    I.NeedsSplit = false;
+    for (size_t c = 0; c < I.Tets.size() && !I.CellData && !I.NeedsSplit; c += 4)
+    {
+      uint32_t first = UINT32_MAX, last = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        first = std::min(first, I.PointNodes[2 * I.Tets[c + k]]);
+        last = std::max(last, I.PointNodes[2 * I.Tets[c + k] + 1]);
+      }
+      I.NeedsSplit = first < last;
     }
   }
   if (I.TF.Nodes.empty())
@@ -574,42 +596,10 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   }
   if (tfChanged)
   {
-    // the nodes: the geometry shader evaluates the function exactly from them
-    const double lo = I.TF.Nodes.front(), hi = I.TF.Nodes.back();
-    std::vector<float> positions(I.TF.Nodes.begin(), I.TF.Nodes.end());
-    std::vector<float> values;
-    for (const auto& v : I.TF.Values)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        values.push_back(static_cast<float>(std::min(v[c], 1e30)));
-      }
-    }
-    I.NodePositionTB.Upload(positions, GL_R32F);
-    I.NodeValueTB.Upload(values, GL_RGBA32F);
-    // the function at every point (cell data: every cell), with the index of
-    // the first node > s and >= s, so the geometry shader needs no search
-    const size_t nv = I.CellData ? I.CellScalars.size() : I.Points.size() / 4;
-    I.PointValues.resize(4 * nv);
-    I.PointNodes.resize(2 * nv);
-    for (size_t i = 0; i < nv; ++i)
-    {
-      const float sf = I.CellData ? I.CellScalars[i] : I.Points[4 * i + 3];
-      const std::array<double, 4> v = I.TF.Evaluate(sf);
-      for (int c = 0; c < 4; ++c)
-      {
-        I.PointValues[4 * i + c] = static_cast<float>(std::min(v[c], 1e30));
-      }
-      // in float, as the shader compares float scalars with float nodes
-      I.PointNodes[2 * i] = static_cast<uint32_t>(
-        std::upper_bound(positions.begin(), positions.end(), sf) - positions.begin());
-      I.PointNodes[2 * i + 1] = static_cast<uint32_t>(
-        std::lower_bound(positions.begin(), positions.end(), sf) - positions.begin());
-    }
+    I.NodePositionTB.Upload(I.NodePositions, GL_R32F);
+    I.NodeValueTB.Upload(I.NodeValues, GL_RGBA32F);
     I.PointValueTB.Upload(I.PointValues, GL_RGBA32F);
     I.PointNodeTB.Upload(I.PointNodes, GL_RG32UI);
-    I.TransferFunctionDomain[0] = lo;
-    I.TransferFunctionDomain[1] = hi;
     I.TransferFunctionSamples = this->TransferFunctionSize;
     I.TransferFunctionTime = tfTime;
     I.UnitDistance = unitDistance;
@@ -950,7 +940,9 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   this->LastImageSize[1] = height;
   this->NumberOfCellsRendered = static_cast<vtkIdType>(ncells);
   this->GPUMemoryBytes = static_cast<vtkIdType>(I.PointTB.Bytes + I.TetTB.Bytes +
-    I.OrderTB.Bytes + (I.CellData ? I.CellScalarTB.Bytes : 0) +
+    I.OrderTB.Bytes + (I.CellData ? I.CellScalarTB.Bytes : 0) + I.NodePositionTB.Bytes +
+    I.NodeValueTB.Bytes + I.PointValueTB.Bytes + I.PointNodeTB.Bytes +
+    (I.DepthSize[0] > 0 ? 4 * static_cast<size_t>(I.DepthSize[0]) * I.DepthSize[1] : 0) +
     4 * static_cast<size_t>(I.PsiTextureSize) * I.PsiTextureSize +
     16 * static_cast<size_t>(width) * height);
   for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError())

@@ -186,7 +186,8 @@ vec4 integrate(vec4 front, vec4 back, float D)
 #else
   if (a + b < 0.05)
   {
-    // thin segment: 1 - Psi and Psi - zeta to second order (error < 2e-7 relative to alpha)
+    // thin segment: 1 - Psi and Psi - zeta to second order (ppi::Psi's series;
+    // absolute error below (a+b)^3/24 < 6e-6, relative to alpha below 2.6e-4)
     float omp = (2.0 * a + b) / 6.0 - (8.0 * a * a + 9.0 * a * b + 3.0 * b * b) / 120.0;
     float pmz = (a + 2.0 * b) / 6.0 - (7.0 * a * a + 21.0 * a * b + 12.0 * b * b) / 120.0;
     return vec4(front.rgb * omp + back.rgb * pmz, 1.0 - zeta);

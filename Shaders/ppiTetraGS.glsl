@@ -99,10 +99,15 @@ void main()
 #endif
   mat4 bary = mat4(B[0], B[1], B[2], B[3]);
   mat4 scalarNear = mat4(S, nearPlaneVC, vec4(0.0), vec4(0.0));
+  // The cell part of every ray quantity (see the outputs above):
+  // perspective: A, its value at the eye; parallel: B, its slope along the view.
 #ifdef PPI_PERSPECTIVE
-  // A: at the eye, for the whole cell
-  vec4 eye4 = vec4(eyeVC, 1.0);
-  vec4 baryA = eye4 * bary;
+  vec4 cell4 = vec4(eyeVC, 1.0);
+#else
+  vec4 cell4 = vec4(eyeVC, 0.0);
+#endif
+  vec4 baryCell = cell4 * bary;
+#ifdef PPI_PERSPECTIVE
   // An eye exactly in a face plane (an axis-aligned camera on a grid plane)
   // must give exactly A = 0 for that face in both cells that share it, so a
   // ray in that plane is never claimed by neither or both: decide it with the
@@ -117,24 +122,20 @@ void main()
     if (pid[a] > pid[b]) { int t = a; a = b; b = t; }
     if (dot(v[a] - eyeVC, cross(v[b] - eyeVC, v[c] - eyeVC)) == 0.0)
     {
-      baryA[k] = 0.0;
+      baryCell[k] = 0.0;
     }
   }
-  vec4 valueA = values * baryA;
-  vec2 scalarNearA = (eye4 * scalarNear).xy;
-#else
-  // B: along the direction of view, for the whole cell
-  vec4 dir4 = vec4(eyeVC, 0.0);
-  vec4 baryB = dir4 * bary;
-  vec4 valueB = values * baryB;
-  vec2 scalarNearB = (dir4 * scalarNear).xy;
 #endif
+  vec4 valueCell = values * baryCell;
+  vec2 scalarNearCell = (cell4 * scalarNear).xy;
   for (int k = 0; k < 4; ++k)
   {
+    // rays leave the cell through face k where beta_k falls along them:
+    // perspective, where the eye is inside its plane (A > 0); parallel, B < 0
 #ifdef PPI_PERSPECTIVE
-    bool exitFace = dot(B[k].xyz, eyeVC) + B[k].w > 0.0;
+    bool exitFace = baryCell[k] > 0.0;
 #else
-    bool exitFace = dot(B[k].xyz, eyeVC) < 0.0;
+    bool exitFace = baryCell[k] < 0.0;
 #endif
     if (!exitFace)
     {
@@ -143,24 +144,19 @@ void main()
     for (int c = 1; c < 4; ++c)
     {
       vec3 corner = v[(k + c) % 4];
-      positionVC = corner;
+      // the face part: perspective, B towards this corner; parallel, A at it
 #ifdef PPI_PERSPECTIVE
-      vec4 d4 = vec4(corner - eyeVC, 0.0);
-      barycentric = bary;
-      cellBary = baryA;
-      cellValue = valueA;
-      faceValue = values * (d4 * bary);
-      cellScalarNear = scalarNearA;
-      faceScalarNear = (d4 * scalarNear).xy;
+      vec4 face4 = vec4(corner - eyeVC, 0.0);
 #else
-      vec4 o4 = vec4(corner, 1.0);
-      barycentric = bary;
-      cellBary = baryB;
-      cellValue = valueB;
-      faceValue = values * (o4 * bary);
-      cellScalarNear = scalarNearB;
-      faceScalarNear = (o4 * scalarNear).xy;
+      vec4 face4 = vec4(corner, 1.0);
 #endif
+      positionVC = corner;
+      barycentric = bary;
+      cellBary = baryCell;
+      cellValue = valueCell;
+      faceValue = values * (face4 * bary);
+      cellScalarNear = scalarNearCell;
+      faceScalarNear = (face4 * scalarNear).xy;
       nodeRange = inside;
       gl_Position = VCDCMatrix * vec4(corner, 1.0);
       EmitVertex();
