@@ -131,6 +131,8 @@ public:
   std::vector<uint32_t> PowerOrder;
   std::vector<vtkIdType> CellIds;    // input cell id per drawn cell
   std::vector<uint32_t> Order;       // drawn cells, back to front
+  std::vector<uint32_t> CellNodes;   // per drawn cell: first node > its min scalar, first >= its max
+  std::vector<uint32_t> Pieces;      // what is drawn, back to front: cell, interval (ppi::OrderPieces)
   ppi::DepthSorter Sorter;
   vtkNew<vtkDataSetTriangleFilter> Tetrahedralize; // for inputs with other cells
   vtkMTimeType TetrahedralizedTime = 0;
@@ -156,11 +158,9 @@ public:
   vtkOpenGLRenderWindow* Context = nullptr;
   bool Valid = false;
 
-  TextureBuffer PointTB, TetTB, OrderTB, CellScalarTB, NodePositionTB, NodeValueTB;
-  TextureBuffer PointValueTB, PointNodeTB; // the function at each point (or cell), its node indices
+  TextureBuffer PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB;
   std::vector<float> NodePositions, NodeValues; // the transfer function's nodes, as uploaded
-  std::vector<float> PointValues;
-  std::vector<uint32_t> PointNodes;
+  std::vector<uint32_t> PointNodes; // per point (or cell): first node > s, first node >= s
   vtkNew<vtkTextureObject> PsiTexture;
   vtkNew<vtkTextureObject> DepthTexture; // opaque geometry's depth, this viewport
   int DepthSize[2] = { 0, 0 };
@@ -178,12 +178,10 @@ public:
     {
       this->PointTB.Release();
       this->TetTB.Release();
-      this->OrderTB.Release();
+      this->PieceTB.Release();
       this->CellScalarTB.Release();
       this->NodePositionTB.Release();
       this->NodeValueTB.Release();
-      this->PointValueTB.Release();
-      this->PointNodeTB.Release();
     }
     this->PsiTexture->ReleaseGraphicsResources(win);
     this->DepthTexture->ReleaseGraphicsResources(win);
@@ -528,10 +526,10 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     {
       I.ConstantTau = I.ConstantTau && v[3] == I.TF.Values.front()[3];
     }
-    // the nodes in float as the GPU sees them, the function at every point
-    // (cell data: every cell) and, per point, the first node > s and >= s:
-    // the nodes strictly inside a cell's range are [min of the first, max of
-    // the second), the rule the geometry shader applies per cell
+    // the nodes in float as the GPU sees them and, per point (cell data: per
+    // cell), the first node > s and >= s: the nodes strictly inside a cell's
+    // scalar range are [min of the first, max of the second), and the cell is
+    // one piece (its first interval) or, split, one per interval
     I.NodePositions.assign(nodes.begin(), nodes.end());
     I.NodeValues.clear();
     for (const auto& v : I.TF.Values)
@@ -543,32 +541,34 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     }
     const std::vector<float>& positions = I.NodePositions;
     const size_t nv = I.CellData ? I.CellScalars.size() : I.Points.size() / 4;
-    I.PointValues.resize(4 * nv);
     I.PointNodes.resize(2 * nv);
     for (size_t i = 0; i < nv; ++i)
     {
       const float sf = I.CellData ? I.CellScalars[i] : I.Points[4 * i + 3];
-      const std::array<double, 4> v = I.TF.Evaluate(sf);
-      for (int c = 0; c < 4; ++c)
-      {
-        I.PointValues[4 * i + c] = static_cast<float>(std::min(v[c], 1e30));
-      }
-      I.PointNodes[2 * i] = static_cast<uint32_t>(
-        std::upper_bound(positions.begin(), positions.end(), sf) - positions.begin());
-      I.PointNodes[2 * i + 1] = static_cast<uint32_t>(
-        std::lower_bound(positions.begin(), positions.end(), sf) - positions.begin());
+      const bool finite = std::isfinite(sf);
+      I.PointNodes[2 * i] = finite ? static_cast<uint32_t>(
+        std::upper_bound(positions.begin(), positions.end(), sf) - positions.begin()) : 0;
+      I.PointNodes[2 * i + 1] = finite ? static_cast<uint32_t>(
+        std::lower_bound(positions.begin(), positions.end(), sf) - positions.begin()) : 0;
     }
-    // does a node cut some cell? (then the split loop is compiled in)
+    const size_t ncells = I.CellIds.size();
+    I.CellNodes.resize(2 * ncells);
     I.NeedsSplit = false;
-    for (size_t c = 0; c < I.Tets.size() && !I.CellData && !I.NeedsSplit; c += 4)
+    for (size_t c = 0; c < ncells; ++c)
     {
       uint32_t first = UINT32_MAX, last = 0;
-      for (int k = 0; k < 4; ++k)
+      bool finite = true;
+      for (int k = 0; k < (I.CellData ? 1 : 4); ++k)
       {
-        first = std::min(first, I.PointNodes[2 * I.Tets[c + k]]);
-        last = std::max(last, I.PointNodes[2 * I.Tets[c + k] + 1]);
+        const size_t i = I.CellData ? c : I.Tets[4 * c + k];
+        first = std::min(first, I.PointNodes[2 * i]);
+        last = std::max(last, I.PointNodes[2 * i + 1]);
+        finite = finite && std::isfinite(I.CellData ? I.CellScalars[i] : I.Points[4 * i + 3]);
       }
-      I.NeedsSplit = first < last;
+      // cell data, and cells the GPU skips (non-finite scalars), are one piece
+      I.CellNodes[2 * c] = first;
+      I.CellNodes[2 * c + 1] = I.CellData || !finite ? first : std::max(first, last);
+      I.NeedsSplit = I.NeedsSplit || I.CellNodes[2 * c] < I.CellNodes[2 * c + 1];
     }
   }
   if (I.TF.Nodes.empty())
@@ -598,8 +598,6 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   {
     I.NodePositionTB.Upload(I.NodePositions, GL_R32F);
     I.NodeValueTB.Upload(I.NodeValues, GL_RGBA32F);
-    I.PointValueTB.Upload(I.PointValues, GL_RGBA32F);
-    I.PointNodeTB.Upload(I.PointNodes, GL_RG32UI);
     I.TransferFunctionSamples = this->TransferFunctionSize;
     I.TransferFunctionTime = tfTime;
     I.UnitDistance = unitDistance;
@@ -686,9 +684,16 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   {
     I.Sorter.Sort(I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
   }
-  I.OrderTB.Upload(I.Order, GL_R32UI);
 
-  // 6. Shader program for this set of features.
+  // 6. What is drawn: the cells, split into pieces between nodes where nodes cut them.
+  const bool split = this->SplitAtTransferFunctionNodes && I.NeedsSplit &&
+    this->IntegrationMode != AVERAGE && !I.CellData;
+  ppi::OrderPieces(I.Order, I.CellNodes.data(), split, I.NodePositions, I.Planes.data(),
+    I.Points.data(), I.Tets.data(), eyeMC, dirMC, perspective, I.Pieces);
+  I.PieceTB.Upload(I.Pieces, GL_RG32UI);
+  const size_t npieces = I.Pieces.size() / 2;
+
+  // 7. Shader program for this set of features.
   // Opaque geometry in this renderer: segments stop at its depth.
   bool opaque = false;
   {
@@ -715,8 +720,6 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
       opaque = false;
     }
   }
-  const bool split = this->SplitAtTransferFunctionNodes && I.NeedsSplit &&
-    this->IntegrationMode != AVERAGE && !I.CellData;
   const bool constantTau = I.ConstantTau && this->IntegrationMode != AVERAGE;
   std::ostringstream defines;
   defines << "#define PPI_MODE " << this->IntegrationMode << "\n";
@@ -727,6 +730,10 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   if (I.CellData)
   {
     defines << "#define PPI_CELL_SCALARS\n";
+  }
+  if (I.NeedsSplit && !split && !I.CellData)
+  {
+    defines << "#define PPI_NODES\n";
   }
   if (split)
   {
@@ -765,7 +772,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     win->GetShaderCache()->ReadyShaderProgram(I.Program);
   }
 
-  // 7. Float framebuffer of the renderer's size.
+  // 8. Float framebuffer of the renderer's size.
   vtkOpenGLState* ostate = win->GetState();
   if (opaque)
   {
@@ -838,19 +845,11 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     const float nearf[4] = { static_cast<float>(nearPlane[0]), static_cast<float>(nearPlane[1]),
       static_cast<float>(nearPlane[2]), static_cast<float>(nearPlane[3]) };
     prog->SetUniform4f("nearPlaneVC", nearf);
-    I.PointValueTB.Activate(win);
-    prog->SetUniformi("pointValueTexture", I.PointValueTB.Unit);
-    I.PointNodeTB.Activate(win);
-    prog->SetUniformi("pointNodeTexture", I.PointNodeTB.Unit);
     I.NodePositionTB.Activate(win);
     prog->SetUniformi("nodePositions", I.NodePositionTB.Unit);
     I.NodeValueTB.Activate(win);
     prog->SetUniformi("nodeValues", I.NodeValueTB.Unit);
     prog->SetUniformi("nodeCount", static_cast<int>(I.TF.Nodes.size()));
-    if (split)
-    {
-      prog->SetUniformi("maxPieces", 1024);
-    }
     if (this->IntegrationMode == EXACT)
     {
       static const std::vector<float> series = ppi::PsiSeriesCoefficients(5);
@@ -879,8 +878,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     prog->SetUniformi("pointTexture", I.PointTB.Unit);
     I.TetTB.Activate(win);
     prog->SetUniformi("tetTexture", I.TetTB.Unit);
-    I.OrderTB.Activate(win);
-    prog->SetUniformi("orderTexture", I.OrderTB.Unit);
+    I.PieceTB.Activate(win);
+    prog->SetUniformi("pieceTexture", I.PieceTB.Unit);
     if (I.CellData)
     {
       I.CellScalarTB.Activate(win);
@@ -888,11 +887,11 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     }
 
     I.VAO->Bind();
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(ncells));
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(npieces));
     I.VAO->Release();
 
     I.CellScalarTB.Deactivate(win);
-    I.OrderTB.Deactivate(win);
+    I.PieceTB.Deactivate(win);
     I.TetTB.Deactivate(win);
     I.PointTB.Deactivate(win);
     if (needPsi)
@@ -901,8 +900,6 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     }
     I.NodeValueTB.Deactivate(win);
     I.NodePositionTB.Deactivate(win);
-    I.PointNodeTB.Deactivate(win);
-    I.PointValueTB.Deactivate(win);
     if (opaque)
     {
       I.DepthTexture->Deactivate();
@@ -910,7 +907,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   }
   ostate->PopFramebufferBindings();
 
-  // 8. Composite the volume over the renderer's image.
+  // 9. Composite the volume over the renderer's image.
   if (!I.Composite)
   {
     I.Composite.reset(new vtkOpenGLQuadHelper(win, nullptr, ppiCompositeFS, ""));
@@ -939,9 +936,10 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   this->LastImageSize[0] = width;
   this->LastImageSize[1] = height;
   this->NumberOfCellsRendered = static_cast<vtkIdType>(ncells);
+  this->NumberOfPiecesRendered = static_cast<vtkIdType>(npieces);
   this->GPUMemoryBytes = static_cast<vtkIdType>(I.PointTB.Bytes + I.TetTB.Bytes +
-    I.OrderTB.Bytes + (I.CellData ? I.CellScalarTB.Bytes : 0) + I.NodePositionTB.Bytes +
-    I.NodeValueTB.Bytes + I.PointValueTB.Bytes + I.PointNodeTB.Bytes +
+    I.PieceTB.Bytes + (I.CellData ? I.CellScalarTB.Bytes : 0) + I.NodePositionTB.Bytes +
+    I.NodeValueTB.Bytes +
     (I.DepthSize[0] > 0 ? 4 * static_cast<size_t>(I.DepthSize[0]) * I.DepthSize[1] : 0) +
     4 * static_cast<size_t>(I.PsiTextureSize) * I.PsiTextureSize +
     16 * static_cast<size_t>(width) * height);

@@ -168,6 +168,7 @@ public:
   vtkGetMacro(GPUMemoryBytes, vtkIdType);
   /// Number of cells drawn in the last render (non-degenerate tetrahedra).
   vtkGetMacro(NumberOfCellsRendered, vtkIdType);
+  vtkGetMacro(NumberOfPiecesRendered, vtkIdType);
 
   ///@{
   /**
@@ -209,6 +210,7 @@ protected:
   int LastImageSize[2] = { 0, 0 };
   vtkIdType GPUMemoryBytes = 0;
   vtkIdType NumberOfCellsRendered = 0;
+  vtkIdType NumberOfPiecesRendered = 0;
 
 private:
   vtkPartialPreIntegrationMapper(const vtkPartialPreIntegrationMapper&) = delete;

@@ -9,22 +9,26 @@
 //   PPI_MODE 2: partial pre-integration, Psi in closed form (float).
 // Features chosen per render by the mapper (only what the scene needs):
 //   PPI_PERSPECTIVE    rays from the eye, else parallel rays
-//   PPI_SPLIT          split segments of cells that nodes cut at every node
+//   PPI_SPLIT          cells that nodes cut come as one piece per interval
+//                      between nodes: clip the segment to the piece's
+//   PPI_NODES          nodes cut some cells, not split: find the function's
+//                      value at both ends among the nodes
 //   PPI_CONSTANT_TAU   attenuation is the same everywhere: Psi(a,a) closed form
 //   PPI_CELL_SCALARS   one scalar per cell: constant colour and attenuation
 //   PPI_OPAQUE_DEPTH   stop segments at the opaque geometry's depth
 // Output is premultiplied RGBA for back-to-front "over" blending.
-// Along this fragment's ray x(t) = o + t d each quantity is A + t B, one part
-// constant over the cell, the other interpolated over the face (see the
+// Along this fragment's ray x(sigma) = x + sigma d each quantity is
+// q(x) + sigma q', q(x) interpolated over the face, q' from the cell (see the
 // geometry shader).
 in vec3 positionVC;
-flat in mat4 barycentric;
+in vec4 faceBary;
 flat in vec4 cellBary;
-flat in vec4 cellValue;
-in vec4 faceValue;
-flat in vec2 cellScalarNear;
 in vec2 faceScalarNear;
-flat in ivec2 nodeRange;   // the nodes strictly inside this cell's scalar range
+flat in vec2 cellScalarNear;
+flat in vec4 interval;       // x_{j-1}, 1 / (x_j - x_{j-1}), clip bounds
+flat in vec4 intervalValue0; // the function at x_{j-1}
+flat in vec4 intervalValue1; // the function at x_j
+flat in int intervalIndex;   // j
 
 uniform vec3 eyeVC;        // perspective: the eye; parallel: the direction of view
 #if PPI_MODE == 1
@@ -37,9 +41,6 @@ uniform float psiSeries[21];                // Psi = sum_n sum_k c[n(n+1)/2 + k]
 uniform samplerBuffer nodePositions;        // sorted scalar values of the nodes
 uniform samplerBuffer nodeValues;           // rgb, tau at each node
 uniform int nodeCount;
-#ifdef PPI_SPLIT
-uniform int maxPieces;
-#endif
 #ifdef PPI_OPAQUE_DEPTH
 uniform sampler2D opaqueDepthTexture;       // window depth of opaque geometry, this viewport
 uniform vec2 viewportScale;                 // 2 / viewport size
@@ -51,38 +52,17 @@ float nodePosition(int i)
   return texelFetch(nodePositions, i).r;
 }
 
-// index of the first node with position > s among [lo, hi), else hi
-int upperBound(float s, int lo, int hi)
-{
-  while (lo < hi)
-  {
-    int mid = (lo + hi) / 2;
-    if (nodePosition(mid) > s)
-    {
-      hi = mid;
-    }
-    else
-    {
-      lo = mid + 1;
-    }
-  }
-  return lo;
-}
-
-// the transfer function at s, given upper = index of the first node > s
+// The transfer function at s, given upper = the index of the first node > s.
+// Written without branches: a CPU renderer (llvmpipe) pays for every branch
+// of a shader whether it is taken or not.
 vec4 transferFunctionAt(float s, int upper)
 {
-  if (upper == 0)
-  {
-    return texelFetch(nodeValues, 0);
-  }
-  if (upper >= nodeCount)
-  {
-    return texelFetch(nodeValues, nodeCount - 1);
-  }
-  float x0 = nodePosition(upper - 1);
-  float x1 = nodePosition(upper);
-  return mix(texelFetch(nodeValues, upper - 1), texelFetch(nodeValues, upper), (s - x0) / (x1 - x0));
+  int i1 = clamp(upper, 0, nodeCount - 1);
+  int i0 = max(i1 - 1, 0);
+  float x0 = nodePosition(i0);
+  float x1 = nodePosition(i1);
+  float f = x1 > x0 ? clamp((s - x0) / (x1 - x0), 0.0, 1.0) : float(s >= x1);
+  return mix(texelFetch(nodeValues, i0), texelFetch(nodeValues, i1), f);
 }
 
 #if PPI_MODE == 2
@@ -207,54 +187,61 @@ vec4 integrate(vec4 front, vec4 back, float D)
 void main()
 {
 #ifdef PPI_PERSPECTIVE
-  vec3 o = eyeVC;
   vec3 d = positionVC - eyeVC;
-  vec4 A = cellBary;
-  vec4 B = vec4(d, 0.0) * barycentric;
-  vec4 valueA = cellValue;
-  vec4 valueB = faceValue;
-  vec2 scalarNearA = cellScalarNear;
-  vec2 scalarNearB = faceScalarNear;
+  vec4 dBary = faceBary - cellBary;
+  vec2 dScalarNear = faceScalarNear - cellScalarNear;
+  // the eye exactly in a face plane (beta = 0 there): the ray runs in that
+  // plane or leaves it at the eye, behind the near plane: the plane says nothing
+  bvec4 usable = notEqual(cellBary, vec4(0.0));
 #else
-  vec3 o = positionVC;
   vec3 d = eyeVC;
-  vec4 A = vec4(o, 1.0) * barycentric;
-  vec4 B = cellBary;
-  vec4 valueA = faceValue;
-  vec4 valueB = cellValue;
-  vec2 scalarNearA = faceScalarNear;
-  vec2 scalarNearB = cellScalarNear;
-#endif
-  // the cell is where all beta_k = A_k + t B_k >= 0, the view where the near plane's is
-  // (B = 0 would make t NaN, which must not reach the selections below: GLSL
-  // does not promise that mix() with a boolean mask ignores a NaN operand)
-  vec4 t = -A / mix(B, vec4(1.0), equal(B, vec4(0.0)));
-#ifdef PPI_PERSPECTIVE
-  // the eye exactly in a face plane (A = 0): the ray runs in that plane or
-  // leaves it at the eye, behind the near plane: the plane says nothing
-  bvec4 usable = notEqual(A, vec4(0.0));
-#else
+  vec4 dBary = cellBary;
+  vec2 dScalarNear = cellScalarNear;
   bvec4 usable = bvec4(true);
 #endif
-  vec4 entering = mix(vec4(-3.0e38), t, bvec4(vec4(greaterThan(B, vec4(0.0))) * vec4(usable)));
-  vec4 leaving = mix(vec4(3.0e38), t, bvec4(vec4(lessThan(B, vec4(0.0))) * vec4(usable)));
+  // the cell is where all beta_k(sigma) >= 0, the view where the near plane's is
+  // (a zero rate would make sigma NaN, which must not reach the selections
+  // below: GLSL does not promise that mix() with a boolean mask ignores a NaN)
+  vec4 t = -faceBary / mix(dBary, vec4(1.0), equal(dBary, vec4(0.0)));
+  vec4 entering = mix(vec4(-3.0e38), t, bvec4(vec4(greaterThan(dBary, vec4(0.0))) * vec4(usable)));
+  vec4 leaving = mix(vec4(3.0e38), t, bvec4(vec4(lessThan(dBary, vec4(0.0))) * vec4(usable)));
   float tIn = max(max(entering.x, entering.y), max(entering.z, entering.w));
   float tOut = min(min(leaving.x, leaving.y), min(leaving.z, leaving.w));
-  // a ray parallel to a face plane is inside only where A >= 0 (a ray exactly
-  // in a face shared by two cells reaches only the one cell rasterisation
-  // gives the pixel to)
-  if (any(bvec4(vec4(lessThan(A, vec4(0.0))) * vec4(equal(B, vec4(0.0))))))
+  // a ray parallel to a face plane is inside only where beta >= 0 (a ray
+  // exactly in a face shared by two cells reaches only the one cell
+  // rasterisation gives the pixel to)
+  if (any(bvec4(vec4(lessThan(faceBary, vec4(0.0))) * vec4(equal(dBary, vec4(0.0))))))
   {
     discard;
   }
-  if (scalarNearB.y > 0.0)
+  if (dScalarNear.y > 0.0)
   {
-    tIn = max(tIn, -scalarNearA.y / scalarNearB.y);
+    tIn = max(tIn, -faceScalarNear.y / dScalarNear.y);
   }
-  else if (scalarNearB.y < 0.0)
+  else if (dScalarNear.y < 0.0)
   {
-    tOut = min(tOut, -scalarNearA.y / scalarNearB.y);
+    tOut = min(tOut, -faceScalarNear.y / dScalarNear.y);
   }
+#ifdef PPI_SPLIT
+  {
+    // a piece of a cell that nodes cut: the part of the segment where the
+    // scalar s = s0 + sigma ds lies in this interval (neighbouring pieces
+    // compute their common bound identically: they share the cell and the triangle)
+    float s0 = faceScalarNear.x;
+    float ds = dScalarNear.x;
+    if (ds != 0.0)
+    {
+      float ta = (interval.z - s0) / ds;
+      float tb = (interval.w - s0) / ds;
+      tIn = max(tIn, min(ta, tb));
+      tOut = min(tOut, max(ta, tb));
+    }
+    else if (s0 < interval.z || s0 > interval.w)
+    {
+      discard;
+    }
+  }
+#endif
 #ifdef PPI_OPAQUE_DEPTH
   {
     // the opaque surface seen through this pixel, in view coordinates
@@ -267,7 +254,7 @@ void main()
       float z = view.z / view.w;
       if (d.z < 0.0)
       {
-        tOut = min(tOut, (z - o.z) / d.z);
+        tOut = min(tOut, (z - positionVC.z) / d.z);
       }
     }
   }
@@ -277,56 +264,32 @@ void main()
     discard;
   }
   float D = (tOut - tIn) * length(d);
-#ifdef PPI_CELL_SCALARS
-  vec4 value = valueA + tIn * valueB;
-  float zeta = exp(-value.a * D);
-  gl_FragData[0] = vec4(value.rgb * (1.0 - zeta), 1.0 - zeta);
-#else
-  if (nodeRange.x < nodeRange.y)
+  float sF = faceScalarNear.x + tIn * dScalarNear.x;
+  float sB = faceScalarNear.x + tOut * dScalarNear.x;
+#ifdef PPI_NODES
+  // not split, and nodes cut some cells: the first nodes > sF and > sB, from
+  // the cell's first interval (no iteration where no node cuts the cell)
+  int upperF = intervalIndex;
+  int upperB = intervalIndex;
+  while (upperF < nodeCount && nodePosition(upperF) <= sF)
   {
-    // nodes cut this cell: the function is not linear over it
-    float sF = scalarNearA.x + tIn * scalarNearB.x;
-    float sB = scalarNearA.x + tOut * scalarNearB.x;
-#ifdef PPI_SPLIT
-    // pieces between consecutive nodes, front to back
-    int upper = upperBound(sF, nodeRange.x, nodeRange.y);
-    vec4 front = transferFunctionAt(sF, upper);
-    vec4 acc = vec4(0.0);
-    float lambda = 0.0;
-    int step = sB > sF ? 1 : -1;
-    int i = sB > sF ? upper : upper - 1;
-    if (step < 0 && i >= nodeRange.x && nodePosition(i) >= sF)
-    {
-      i -= 1; // a node exactly at sF
-    }
-    for (int k = 0; k < maxPieces; ++k)
-    {
-      if (i < nodeRange.x || i >= nodeRange.y)
-      {
-        break;
-      }
-      float x = nodePosition(i);
-      if ((step > 0 && x >= sB) || (step < 0 && x <= sB))
-      {
-        break;
-      }
-      float next = (x - sF) / (sB - sF);
-      vec4 back = texelFetch(nodeValues, i);
-      acc += (1.0 - acc.a) * integrate(front, back, D * (next - lambda));
-      front = back;
-      lambda = next;
-      i += step;
-    }
-    vec4 back = transferFunctionAt(sB, upperBound(sB, nodeRange.x, nodeRange.y));
-    gl_FragData[0] = acc + (1.0 - acc.a) * integrate(front, back, D * (1.0 - lambda));
-#else
-    // not split (Average mode, or splitting off): the values at both ends only
-    gl_FragData[0] = integrate(transferFunctionAt(sF, upperBound(sF, nodeRange.x, nodeRange.y)),
-      transferFunctionAt(sB, upperBound(sB, nodeRange.x, nodeRange.y)), D);
-#endif
-    return;
+    ++upperF;
   }
-  // no node inside the cell: colour and attenuation are linear over it
-  gl_FragData[0] = integrate(valueA + tIn * valueB, valueA + tOut * valueB, D);
+  while (upperB < nodeCount && nodePosition(upperB) <= sB)
+  {
+    ++upperB;
+  }
+  vec4 front = transferFunctionAt(sF, upperF);
+  vec4 back = transferFunctionAt(sB, upperB);
+#else
+  // colour and attenuation are linear in s over this piece's interval
+  vec4 front = mix(intervalValue0, intervalValue1, clamp((sF - interval.x) * interval.y, 0.0, 1.0));
+  vec4 back = mix(intervalValue0, intervalValue1, clamp((sB - interval.x) * interval.y, 0.0, 1.0));
+#endif
+#ifdef PPI_CELL_SCALARS
+  float zeta = exp(-front.a * D);
+  gl_FragData[0] = vec4(front.rgb * (1.0 - zeta), 1.0 - zeta);
+#else
+  gl_FragData[0] = integrate(front, back, D);
 #endif
 }

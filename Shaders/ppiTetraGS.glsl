@@ -5,44 +5,49 @@
 // view rays leave the cell. Each covered pixel thus gets exactly one fragment
 // per cell, and the fragment shader finds the whole ray segment.
 layout(points) in;
-layout(triangle_strip, max_vertices = 12) out;
+layout(triangle_strip, max_vertices = 6) out;
 
 uniform samplerBuffer pointTexture;  // xyz: model coordinates (re-centred), w: point scalar
 uniform usamplerBuffer tetTexture;   // four point ids per cell
-uniform usamplerBuffer orderTexture; // cell ids, back to front
+uniform usamplerBuffer pieceTexture; // back to front: cell, interval (| clip flag)
 #ifdef PPI_CELL_SCALARS
 uniform samplerBuffer cellScalarTexture;
 #endif
-uniform samplerBuffer pointValueTexture; // rgb, tau of the transfer function at each point (cell: per cell)
-uniform usamplerBuffer pointNodeTexture; // per point: first node > s, first node >= s
+uniform samplerBuffer nodePositions; // sorted scalar values of the transfer function's nodes
+uniform samplerBuffer nodeValues;    // rgb, tau at each node
+uniform int nodeCount;
 uniform mat4 MCVCMatrix; // model (re-centred) to view
 uniform mat4 VCDCMatrix; // view to clip
 uniform vec3 eyeVC;      // perspective: the eye; parallel: the direction of view
 uniform vec4 nearPlaneVC; // inside where dot(xyz, x) + w >= 0
 
-// Along the ray x(t) = o + t d of a fragment (perspective: o = eye, d = x - eye;
-// parallel: o = x, d = the direction of view), every quantity below is
-// A + t B. One of A and B is the same for the whole cell, the other is linear
-// in the point x on the face, so it interpolates exactly: the fragment shader
-// gets both without any per-fragment matrix work.
-//   cell*: the part that is constant over the cell (flat)
-//   face*: the part that varies linearly over the face (interpolated)
-// (perspective: cell = A, face = B; parallel: cell = B, face = A)
-// The barycentric half-spaces themselves stay per-fragment work: an
-// interpolated B_k per plane would describe a slightly different ray for each
-// plane, which costs accuracy where D -> 0 at silhouettes.
+// Along the ray x(sigma) = x + sigma d through a fragment's point x on an exit
+// face (perspective: d = x - eye, the eye at sigma = -1; parallel: d = the
+// direction of view), each quantity q below (the barycentric half-spaces, the
+// scalar, the near plane) is q(x) + sigma q'. q(x) is linear over the face and
+// interpolated from its exact values at the corners (the half-spaces: 0 or 1);
+// q' comes from the cell: perspective, q' = q(x) - q(eye) with q(eye) flat;
+// parallel, q' itself is flat. The exit is at sigma = 0 and the segment's
+// length is measured from there, so its precision scales with the cell, not
+// with the distance to the camera.
 out vec3 positionVC;
-flat out mat4 barycentric;  // columns: beta_k(x) = dot(xyz, x) + w
-flat out vec4 cellBary;     // the half-spaces' cell part
-flat out vec4 cellValue;    // rgb, tau (valid where no node cuts the cell)
-out vec4 faceValue;
-flat out vec2 cellScalarNear; // the scalar and the near plane
-out vec2 faceScalarNear;
-flat out ivec2 nodeRange;   // the nodes strictly inside the cell's scalar range
+out vec4 faceBary;          // beta_k(x), k = 0..3: the fragment's barycentric coordinates
+flat out vec4 cellBary;     // perspective: beta_k(eye); parallel: its rate along d
+out vec2 faceScalarNear;    // the scalar and the near plane's function at x
+flat out vec2 cellScalarNear; // ... at the eye (perspective) or their rate along d
+// The interval of the transfer function this piece integrates: between nodes
+// j-1 and j colour and attenuation are linear in the scalar.
+flat out vec4 interval;     // x_{j-1}, 1 / (x_j - x_{j-1}), clip bounds (cut cells)
+flat out vec4 intervalValue0; // rgb, tau at x_{j-1}
+flat out vec4 intervalValue1; // rgb, tau at x_j
+flat out int intervalIndex;  // j
 
 void main()
 {
-  int cell = int(texelFetch(orderTexture, gl_PrimitiveIDIn).r);
+  uvec2 piece = texelFetch(pieceTexture, gl_PrimitiveIDIn).xy;
+  int cell = int(piece.x);
+  int j = int(piece.y & 0x7fffffffu);
+  bool clip = piece.y >= 0x80000000u;
   uvec4 ids = texelFetch(tetTexture, cell);
   vec4 p[4];
   p[0] = texelFetch(pointTexture, int(ids.x));
@@ -74,9 +79,6 @@ void main()
     return; // no defined value: not rendered
   }
   vec4 S = vec4(0.0, 0.0, 0.0, cellScalar);
-  vec4 value = texelFetch(pointValueTexture, cell);
-  mat4 values = mat4(value, value, value, value);
-  ivec2 inside = ivec2(0, 0);
 #else
   vec4 corner = vec4(p[0].w, p[1].w, p[2].w, p[3].w);
   if (any(isnan(corner)) || any(isinf(corner)))
@@ -84,23 +86,19 @@ void main()
     return; // no defined field: not rendered
   }
   vec4 S = p[0].w * B[0] + p[1].w * B[1] + p[2].w * B[2] + p[3].w * B[3];
-  // Between nodes the transfer function is linear, and so are colour and
-  // attenuation over a cell that no node cuts: the corner values then give
-  // them anywhere in the cell. Cells that nodes cut are split per fragment.
-  // (evaluated per point on the CPU whenever the function or the scalars change)
-  mat4 values = mat4(texelFetch(pointValueTexture, int(ids.x)), texelFetch(pointValueTexture, int(ids.y)),
-    texelFetch(pointValueTexture, int(ids.z)), texelFetch(pointValueTexture, int(ids.w)));
-  uvec2 n0 = texelFetch(pointNodeTexture, int(ids.x)).xy;
-  uvec2 n1 = texelFetch(pointNodeTexture, int(ids.y)).xy;
-  uvec2 n2 = texelFetch(pointNodeTexture, int(ids.z)).xy;
-  uvec2 n3 = texelFetch(pointNodeTexture, int(ids.w)).xy;
-  // nodes strictly inside (min s, max s): from the first node > min to the first >= max
-  ivec2 inside = ivec2(int(min(min(n0.x, n1.x), min(n2.x, n3.x))), int(max(max(n0.y, n1.y), max(n2.y, n3.y))));
 #endif
+  int i0 = clamp(j - 1, 0, nodeCount - 1);
+  int i1 = clamp(j, 0, nodeCount - 1);
+  float x0 = texelFetch(nodePositions, i0).r;
+  float x1 = texelFetch(nodePositions, i1).r;
+  vec4 intervalOut = vec4(x0, j > 0 && j < nodeCount && x1 > x0 ? 1.0 / (x1 - x0) : 0.0,
+    clip && j > 0 ? x0 : -3.0e38, clip && j < nodeCount ? x1 : 3.0e38);
+  vec4 value0 = texelFetch(nodeValues, i0);
+  vec4 value1 = texelFetch(nodeValues, i1);
   mat4 bary = mat4(B[0], B[1], B[2], B[3]);
   mat4 scalarNear = mat4(S, nearPlaneVC, vec4(0.0), vec4(0.0));
   // The cell part of every ray quantity (see the outputs above):
-  // perspective: A, its value at the eye; parallel: B, its slope along the view.
+  // perspective, its value at the eye; parallel, its rate along the view.
 #ifdef PPI_PERSPECTIVE
   vec4 cell4 = vec4(eyeVC, 1.0);
 #else
@@ -109,7 +107,7 @@ void main()
   vec4 baryCell = cell4 * bary;
 #ifdef PPI_PERSPECTIVE
   // An eye exactly in a face plane (an axis-aligned camera on a grid plane)
-  // must give exactly A = 0 for that face in both cells that share it, so a
+  // must give exactly beta = 0 at the eye for that face in both cells that share it, so a
   // ray in that plane is never claimed by neither or both: decide it with the
   // face's corners in a canonical order (by point id), which both cells
   // evaluate identically; elsewhere keep the more accurate plane value.
@@ -126,41 +124,86 @@ void main()
     }
   }
 #endif
-  vec4 valueCell = values * baryCell;
   vec2 scalarNearCell = (cell4 * scalarNear).xy;
-  for (int k = 0; k < 4; ++k)
+  // rays leave the cell through face k (opposite corner k) where beta_k falls
+  // along them: perspective, where the eye is inside its plane (A > 0); parallel, B < 0
+#ifdef PPI_PERSPECTIVE
+  bvec4 exits = greaterThan(baryCell, vec4(0.0));
+#else
+  bvec4 exits = lessThan(baryCell, vec4(0.0));
+#endif
+  // the exit faces as one triangle strip: one face (3 corners), two sharing
+  // an edge (4), three around the corner opposite the entry face (5), or all
+  // four (6: the eye inside the cell)
+  int count = int(exits.x) + int(exits.y) + int(exits.z) + int(exits.w);
+  int strip[6];
+  int n = 0;
+  if (count == 4)
   {
-    // rays leave the cell through face k where beta_k falls along them:
-    // perspective, where the eye is inside its plane (A > 0); parallel, B < 0
-#ifdef PPI_PERSPECTIVE
-    bool exitFace = baryCell[k] > 0.0;
-#else
-    bool exitFace = baryCell[k] < 0.0;
-#endif
-    if (!exitFace)
+    strip = int[6](0, 1, 2, 3, 0, 1);
+    n = 6;
+  }
+  else if (count == 1 || count == 3)
+  {
+    // the odd one out: the exit face (count 1) or the entry face (count 3)
+    int k = 0;
+    for (int i = 1; i < 4; ++i)
     {
-      continue;
+      if (exits[i] == (count == 1))
+      {
+        k = i;
+      }
     }
-    for (int c = 1; c < 4; ++c)
+    int a = (k + 1) % 4, b = (k + 2) % 4, c = (k + 3) % 4;
+    if (count == 1)
     {
-      vec3 corner = v[(k + c) % 4];
-      // the face part: perspective, B towards this corner; parallel, A at it
-#ifdef PPI_PERSPECTIVE
-      vec4 face4 = vec4(corner - eyeVC, 0.0);
-#else
-      vec4 face4 = vec4(corner, 1.0);
-#endif
-      positionVC = corner;
-      barycentric = bary;
-      cellBary = baryCell;
-      cellValue = valueCell;
-      faceValue = values * (face4 * bary);
-      cellScalarNear = scalarNearCell;
-      faceScalarNear = (face4 * scalarNear).xy;
-      nodeRange = inside;
-      gl_Position = VCDCMatrix * vec4(corner, 1.0);
-      EmitVertex();
+      strip = int[6](a, b, c, 0, 0, 0);
+      n = 3;
     }
-    EndPrimitive();
+    else
+    {
+      strip = int[6](b, a, k, c, b, 0); // faces opposite c, b and a
+      n = 5;
+    }
+  }
+  else if (count == 2)
+  {
+    // exit faces k1, k2 share the edge (p, q): strip k2, p, q, k1
+    int k1 = -1, k2 = -1, p = -1, q = -1;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (exits[i])
+      {
+        k2 = k1;
+        k1 = i;
+      }
+      else
+      {
+        q = p;
+        p = i;
+      }
+    }
+    strip = int[6](k2, p, q, k1, 0, 0);
+    n = 4;
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    int c = strip[i];
+    vec3 corner = v[c];
+    positionVC = corner;
+    faceBary = vec4(equal(ivec4(0, 1, 2, 3), ivec4(c)));
+    cellBary = baryCell;
+#ifdef PPI_CELL_SCALARS
+    faceScalarNear = vec2(cellScalar, dot(nearPlaneVC, vec4(corner, 1.0)));
+#else
+    faceScalarNear = vec2(p[c].w, dot(nearPlaneVC, vec4(corner, 1.0)));
+#endif
+    cellScalarNear = scalarNearCell;
+    interval = intervalOut;
+    intervalValue0 = value0;
+    intervalValue1 = value1;
+    intervalIndex = j;
+    gl_Position = VCDCMatrix * vec4(corner, 1.0);
+    EmitVertex();
   }
 }

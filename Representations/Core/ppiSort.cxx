@@ -256,3 +256,60 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   return cycles;
 }
 }
+
+namespace ppi
+{
+void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
+  const std::vector<float>& nodes, const float* planes, const float* points,
+  const uint32_t* tets, const double eye[3], const double direction[3], bool perspective,
+  std::vector<uint32_t>& pieces)
+{
+  pieces.clear(); // keeps its capacity: no allocation once grown
+  const auto add = [&pieces](uint32_t cell, uint32_t interval) {
+    pieces.push_back(cell);
+    pieces.push_back(interval);
+  };
+  for (const uint32_t c : order)
+  {
+    const uint32_t lo = cellNodes[2 * c], hi = cellNodes[2 * c + 1];
+    if (!split || lo >= hi)
+    {
+      add(c, lo);
+      continue;
+    }
+    // the cell's scalar at the eye (perspective) or its rate along the view
+    double value = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const float* g = planes + 16 * c + 4 * k;
+      const double s = points[4 * tets[4 * c + k] + 3];
+      value += s * (perspective
+          ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
+          : g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
+    }
+    // the interval holding that value (parallel: above all when s grows along the view)
+    uint32_t holding;
+    if (perspective)
+    {
+      holding = static_cast<uint32_t>(
+        std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
+    }
+    else
+    {
+      holding = value > 0.0 ? 0 : static_cast<uint32_t>(nodes.size()) + 1;
+    }
+    for (uint32_t j = hi; j >= lo && j > holding; --j)
+    {
+      add(c, j | PieceClip);
+    }
+    for (uint32_t j = lo; j <= hi && j < holding; ++j)
+    {
+      add(c, j | PieceClip);
+    }
+    if (holding >= lo && holding <= hi)
+    {
+      add(c, holding | PieceClip);
+    }
+  }
+}
+}

@@ -63,6 +63,30 @@ private:
   std::vector<uint8_t> Behind; // per cell: bit k set if the neighbour across face k is in front
   std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;
 };
+
+/// Flag of a piece that is clipped to its interval (a cell that nodes cut).
+constexpr uint32_t PieceClip = 0x80000000u;
+
+/**
+ * What to draw, back to front, for cells in visibility order: pairs (cell,
+ * interval), where interval j lies between the transfer function's nodes j-1
+ * and j (0: below the first, nodes: above the last), over which colour and
+ * attenuation are linear in the scalar. cellNodes: per cell, the first node >
+ * its smallest corner scalar and the first node >= its largest; the cell is
+ * cut where the first is smaller. An uncut cell, or any cell without split, is
+ * one pair with its first interval. With split, a cut cell becomes one piece
+ * per interval it spans, flagged PieceClip: the scalar s is linear, so along
+ * every ray it is monotonic, increasing where it exceeds its value at the eye
+ * (perspective; parallel: where it grows along the view direction). The
+ * intervals above that value go first, highest first, then those below,
+ * lowest first, then the one holding it, which every ray through the cell
+ * meets first. planes: 16 floats per cell (barycentric half-spaces); points:
+ * xyz and scalar per point; tets: 4 point ids per cell.
+ */
+void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
+  const std::vector<float>& nodes, const float* planes, const float* points,
+  const uint32_t* tets, const double eye[3], const double direction[3], bool perspective,
+  std::vector<uint32_t>& pieces);
 }
 
 #endif

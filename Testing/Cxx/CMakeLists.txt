@@ -12,6 +12,12 @@ target_compile_options(TestReferenceQuadrature PRIVATE ${ppi_warnings})
 add_test(NAME TestReferenceQuadrature COMMAND TestReferenceQuadrature)
 set_tests_properties(TestReferenceQuadrature PROPERTIES LABELS "core")
 
+add_executable(TestPieceOrder TestPieceOrder.cxx)
+target_link_libraries(TestPieceOrder PRIVATE PPICore)
+target_compile_options(TestPieceOrder PRIVATE ${ppi_warnings})
+add_test(NAME TestPieceOrder COMMAND TestPieceOrder)
+set_tests_properties(TestPieceOrder PROPERTIES LABELS "core")
+
 # Rendering tests: one driver, one ctest each (need an OpenGL context: xvfb-run).
 set(ppi_render_tests
   TestSingleTetrahedron.cxx
