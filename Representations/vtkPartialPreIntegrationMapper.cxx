@@ -43,6 +43,7 @@
 #include "ppiTetraVS.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -288,6 +289,25 @@ bool vtkPartialPreIntegrationMapper::GetLastImage(vtkRenderWindow* window, vtkFl
   return true;
 }
 
+vtkIdType vtkPartialPreIntegrationMapper::GetCPUMemoryBytes() const
+{
+  const Internals& I = *this->Impl;
+  size_t bytes = I.Sorter.MemoryBytes();
+  for (const std::vector<float>* v : { &I.Points, &I.CellScalars, &I.Centroids, &I.Planes,
+         &I.NodePositions, &I.NodeValues })
+  {
+    bytes += 4 * v->capacity();
+  }
+  for (const std::vector<uint32_t>* v : { &I.Tets, &I.PowerOrder, &I.Order, &I.CellNodes,
+         &I.Pieces, &I.PointNodes })
+  {
+    bytes += 4 * v->capacity();
+  }
+  bytes += 4 * I.Neighbors.capacity() + 8 * I.Spheres.capacity() +
+    sizeof(vtkIdType) * I.CellIds.capacity();
+  return static_cast<vtkIdType>(bytes);
+}
+
 void vtkPartialPreIntegrationMapper::GetLastCellOrder(vtkIdTypeArray* ids)
 {
   const Internals& I = *this->Impl;
@@ -318,6 +338,23 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     win->MakeCurrent();
   }
   vtkOpenGLClearErrorMacro();
+  // frame profile: wall time of each phase, waiting for the GPU when asked
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point phaseStart = Clock::now();
+  std::fill(this->LastFrameProfile, this->LastFrameProfile + 5, 0.0);
+  const auto phase = [this, &phaseStart](int k, bool gl) {
+    if (!this->ProfileFrames)
+    {
+      return;
+    }
+    if (gl)
+    {
+      glFinish();
+    }
+    const Clock::time_point now = Clock::now();
+    this->LastFrameProfile[k] += std::chrono::duration<double>(now - phaseStart).count();
+    phaseStart = now;
+  };
 
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::SafeDownCast(this->GetInput());
   vtkVolumeProperty* property = volume->GetProperty();
@@ -433,6 +470,11 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
       I.Planes.insert(I.Planes.end(), g, g + 16);
       I.CellIds.push_back(c);
     }
+    I.Tets.shrink_to_fit(); // built by push_back: give back the slack
+    I.Centroids.shrink_to_fit();
+    I.Spheres.shrink_to_fit();
+    I.Planes.shrink_to_fit();
+    I.CellIds.shrink_to_fit();
     I.GeometryTime = geometryTime;
   }
   if (scalarsChanged)
@@ -627,15 +669,24 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     ++this->PsiTableUploadCount;
   }
 
+  phase(0, true);
+
   // 4. Matrices: model (re-centred) to view, view to clip, in double.
   vtkCamera* camera = renderer->GetActiveCamera();
   const bool perspective = !camera->GetParallelProjection();
-  int width, height, originX, originY;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
-  if (width <= 0 || height <= 0)
+  int viewWidth, viewHeight, originX, originY;
+  renderer->GetTiledSizeAndOrigin(&viewWidth, &viewHeight, &originX, &originY);
+  if (viewWidth <= 0 || viewHeight <= 0)
   {
     return;
   }
+  // the volume's own image: coarser for interactive renders when asked
+  const bool interactive = win->GetDesiredUpdateRate() >= this->InteractiveUpdateRate;
+  const double sampleDistance =
+    interactive ? this->InteractiveImageSampleDistance : this->ImageSampleDistance;
+  this->LastImageSampleDistance = sampleDistance;
+  const int width = std::max(1, static_cast<int>(std::ceil(viewWidth / sampleDistance)));
+  const int height = std::max(1, static_cast<int>(std::ceil(viewHeight / sampleDistance)));
   vtkNew<vtkMatrix4x4> recentre;
   for (int c = 0; c < 3; ++c)
   {
@@ -684,6 +735,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   {
     I.Sorter.Sort(I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
   }
+  phase(1, false);
 
   // 6. What is drawn: the cells, split into pieces between nodes where nodes cut them.
   const bool split = this->SplitAtTransferFunctionNodes && I.NeedsSplit &&
@@ -692,6 +744,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     I.Points.data(), I.Tets.data(), eyeMC, dirMC, perspective, I.Pieces);
   I.PieceTB.Upload(I.Pieces, GL_RG32UI);
   const size_t npieces = I.Pieces.size() / 2;
+  phase(2, true);
 
   // 7. Shader program for this set of features.
   // Opaque geometry in this renderer: segments stop at its depth.
@@ -778,23 +831,23 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   {
     // the depth the opaque passes left in the framebuffer we are drawing into
     vtkTextureObject* depth = I.DepthTexture;
-    if (I.DepthSize[0] != width || I.DepthSize[1] != height)
+    if (I.DepthSize[0] != viewWidth || I.DepthSize[1] != viewHeight)
     {
       depth->SetContext(win);
       depth->SetWrapS(vtkTextureObject::ClampToEdge);
       depth->SetWrapT(vtkTextureObject::ClampToEdge);
       depth->SetMinificationFilter(vtkTextureObject::Nearest);
       depth->SetMagnificationFilter(vtkTextureObject::Nearest);
-      depth->AllocateDepth(width, height, vtkTextureObject::Float32);
-      I.DepthSize[0] = width;
-      I.DepthSize[1] = height;
+      depth->AllocateDepth(viewWidth, viewHeight, vtkTextureObject::Float32);
+      I.DepthSize[0] = viewWidth;
+      I.DepthSize[1] = viewHeight;
     }
     GLint drawFramebuffer = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
     ostate->PushReadFramebufferBinding();
     ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer);
     depth->Activate();
-    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, originX, originY, width, height);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, originX, originY, viewWidth, viewHeight);
     depth->Deactivate();
     ostate->PopReadFramebufferBinding();
   }
@@ -869,6 +922,9 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
       prog->SetUniformi("opaqueDepthTexture", I.DepthTexture->GetTextureUnit());
       const float scale[2] = { 2.0f / width, 2.0f / height };
       prog->SetUniform2f("viewportScale", scale);
+      const float depthScale[2] = { static_cast<float>(viewWidth) / width,
+        static_cast<float>(viewHeight) / height };
+      prog->SetUniform2f("depthScale", depthScale);
       vtkNew<vtkMatrix4x4> dcvc;
       vtkMatrix4x4::Invert(vcdc, dcvc);
       ToGL(dcvc, m);
@@ -889,6 +945,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     I.VAO->Bind();
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(npieces));
     I.VAO->Release();
+    phase(3, true);
 
     I.CellScalarTB.Deactivate(win);
     I.PieceTB.Deactivate(win);
@@ -927,11 +984,16 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     ostate->vtkglEnable(GL_BLEND);
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     vtkTextureObject* color = I.Framebuffer->GetColorAttachmentAsTextureObject(0);
+    const int filter =
+      sampleDistance > 1.0 ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+    color->SetMinificationFilter(filter);
+    color->SetMagnificationFilter(filter);
     color->Activate();
     I.Composite->Program->SetUniformi("volumeTexture", color->GetTextureUnit());
     I.Composite->Render();
     color->Deactivate();
   }
+  phase(4, true);
 
   this->LastImageSize[0] = width;
   this->LastImageSize[1] = height;

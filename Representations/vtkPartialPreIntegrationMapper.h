@@ -166,9 +166,50 @@ public:
 
   /// Bytes of GPU memory held by this mapper's buffers and textures.
   vtkGetMacro(GPUMemoryBytes, vtkIdType);
+  /// Bytes of CPU memory held by this mapper (its copy of the mesh, the
+  /// sort's and the pieces' buffers; not the input).
+  vtkIdType GetCPUMemoryBytes() const;
   /// Number of cells drawn in the last render (non-degenerate tetrahedra).
   vtkGetMacro(NumberOfCellsRendered, vtkIdType);
+  /// Number of primitives drawn in the last render: one per cell, plus one
+  /// per extra interval of the cells that transfer-function nodes cut (split).
   vtkGetMacro(NumberOfPiecesRendered, vtkIdType);
+
+  ///@{
+  /**
+   * Image sample distance: the volume is rendered at 1/distance of the
+   * viewport's resolution in each direction and magnified (bilinear) when
+   * composited; 1 (the default) renders every pixel. The fragment work, which
+   * dominates large images, falls with its square. Interactive renders (the
+   * window's desired update rate at least InteractiveUpdateRate, as VTK's
+   * interactors set it while the mouse moves) use InteractiveImageSampleDistance
+   * (default 2: a quarter of the pixels; 1 turns the trade off). The
+   * integral along each ray stays exact; only the image is coarser. Still
+   * renders (VTK's default rate, ParaView's still renders) are unaffected.
+   */
+  vtkSetClampMacro(ImageSampleDistance, double, 1.0, 16.0);
+  vtkGetMacro(ImageSampleDistance, double);
+  vtkSetClampMacro(InteractiveImageSampleDistance, double, 1.0, 16.0);
+  vtkGetMacro(InteractiveImageSampleDistance, double);
+  vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(InteractiveUpdateRate, double);
+  /// The sample distance the last render used.
+  vtkGetMacro(LastImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Frame profile: with ProfileFrames on, each render waits for the GPU after
+   * each of its phases (which costs a little) and records their wall times in
+   * seconds: [0] preparing what changed (mesh, scalars, transfer function,
+   * uploads), [1] visibility sort, [2] pieces and their upload, [3] drawing
+   * the cells (geometry and fragment shaders), [4] compositing. Off: all 0.
+   */
+  vtkSetMacro(ProfileFrames, bool);
+  vtkGetMacro(ProfileFrames, bool);
+  vtkBooleanMacro(ProfileFrames, bool);
+  vtkGetVectorMacro(LastFrameProfile, double, 5);
+  ///@}
 
   ///@{
   /**
@@ -211,6 +252,12 @@ protected:
   vtkIdType GPUMemoryBytes = 0;
   vtkIdType NumberOfCellsRendered = 0;
   vtkIdType NumberOfPiecesRendered = 0;
+  double ImageSampleDistance = 1.0;
+  double InteractiveImageSampleDistance = 2.0;
+  double InteractiveUpdateRate = 1.0;
+  double LastImageSampleDistance = 1.0;
+  bool ProfileFrames = false;
+  double LastFrameProfile[5] = { 0, 0, 0, 0, 0 };
 
 private:
   vtkPartialPreIntegrationMapper(const vtkPartialPreIntegrationMapper&) = delete;

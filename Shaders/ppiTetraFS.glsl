@@ -43,7 +43,8 @@ uniform samplerBuffer nodeValues;           // rgb, tau at each node
 uniform int nodeCount;
 #ifdef PPI_OPAQUE_DEPTH
 uniform sampler2D opaqueDepthTexture;       // window depth of opaque geometry, this viewport
-uniform vec2 viewportScale;                 // 2 / viewport size
+uniform vec2 viewportScale;                 // 2 / this image's size
+uniform vec2 depthScale;                    // the depth texture's size / this image's
 uniform mat4 DCVCMatrix;                    // clip to view (inverse projection)
 #endif
 
@@ -245,7 +246,7 @@ void main()
 #ifdef PPI_OPAQUE_DEPTH
   {
     // the opaque surface seen through this pixel, in view coordinates
-    float depth = texelFetch(opaqueDepthTexture, ivec2(gl_FragCoord.xy), 0).r;
+    float depth = texelFetch(opaqueDepthTexture, ivec2(gl_FragCoord.xy * depthScale), 0).r;
     if (depth < 1.0)
     {
       vec4 ndc = vec4(gl_FragCoord.xy * viewportScale - 1.0, 2.0 * depth - 1.0, 1.0);

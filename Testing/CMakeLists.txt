@@ -20,6 +20,7 @@ ppi_add_python_test(TestFuzz TestFuzz.py 200)
 ppi_add_python_test(TestOpaqueGeometry TestOpaqueGeometry.py "${CMAKE_BINARY_DIR}/Testing/Temporary")
 ppi_add_python_test(TestCameraInside TestCameraInside.py)
 ppi_add_python_test(TestChangingData TestChangingData.py)
+ppi_add_python_test(TestImageSampleDistance TestImageSampleDistance.py)
 ppi_add_python_test(TestFacePlaneRays TestFacePlaneRays.py)
 
 # The same baseline from Python under the headless contexts, no X display

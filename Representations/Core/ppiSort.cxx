@@ -75,6 +75,14 @@ void DepthSorter::SortPower(const double* spheres, const float* centroids, size_
   this->RadixSort(order);
 }
 
+size_t DepthSorter::MemoryBytes() const
+{
+  return 4 * (this->Rank.capacity() + this->Heap.capacity() + this->InDegree.capacity() +
+           this->Keys.capacity() + this->KeysTmp.capacity() + this->OrderTmp.capacity() +
+           this->OrderTmp2.capacity()) +
+    this->Behind.capacity();
+}
+
 void DepthSorter::RadixSort(std::vector<uint32_t>& order)
 {
   const size_t n = order.size();

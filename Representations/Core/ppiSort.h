@@ -56,6 +56,9 @@ public:
     const double eye[3], const double direction[3], bool perspective,
     const std::vector<uint32_t>& priority, std::vector<uint32_t>& order);
 
+  /// Bytes held by the sorter's work buffers.
+  size_t MemoryBytes() const;
+
 private:
   void RadixSort(std::vector<uint32_t>& order);
   std::vector<uint32_t> Rank, Heap;

@@ -156,13 +156,14 @@ def scenes(data, quick):
 
 
 # ---------------------------------------------------------------- renderers
-def ours(mode, table=512, split=True, sort=2):
+def ours(mode, table=512, split=True, sort=2, sample_distance=1.0):
     def make():
         m = S.vtkPartialPreIntegrationMapper()
         m.SetIntegrationMode(mode)
         m.SetPsiTableSize(table)
         m.SetSplitAtTransferFunctionNodes(split)
         m.SetDepthSortMode(sort)
+        m.SetImageSampleDistance(sample_distance)
         return m
     return make
 
@@ -186,7 +187,9 @@ def renderer_list(quick):
          ("ours partial, no split", {"mode": "partial", "split": False}, ours(1, split=False)),
          ("ours partial, centroid sort", {"mode": "partial", "sort": "centroid"}, ours(1, sort=0)),
          ("ours partial, power sort", {"mode": "partial", "sort": "power"}, ours(1, sort=1)),
-         ("ours exact, no split", {"mode": "exact", "split": False}, ours(2, split=False))]
+         ("ours exact, no split", {"mode": "exact", "split": False}, ours(2, split=False)),
+         ("ours partial, image sample distance 2 (interactive)", {"mode": "partial", "sample_distance": 2},
+          ours(1, sample_distance=2.0))]
     for n in (64, 128, 256, 1024):
         r.append(("ours partial table %d" % n, {"mode": "partial", "table": n}, ours(1, table=n)))
     r.append(("VTK projected tetrahedra", {}, vtk_pt))
@@ -259,7 +262,8 @@ def measure_scene(name, grid, prop, view, size, renderers, frames, outdir):
         row = {"renderer": rname, "options": options, "first_frame_s": first, "median_frame_s": median,
                "frames": frames if not heavy else 2, "error_8bit_rgb": err}
         if rname.startswith("ours"):
-            row["error_float_rgba"] = S.errors(sc.float_image(), exact)
+            if options.get("sample_distance", 1) == 1:  # a coarser float image has another size
+                row["error_float_rgba"] = S.errors(sc.float_image(), exact)
             row["gpu_bytes"] = int(sc.mapper.GetGPUMemoryBytes())
             row["split_used"] = bool(sc.mapper.GetLastRenderSplit())
         rows.append(row)
@@ -281,7 +285,7 @@ def measure_scene(name, grid, prop, view, size, renderers, frames, outdir):
 def scaling(frames, quick):
     """Frame time against the number of tetrahedra (wavelet refined) and against image size."""
     out = {"tets": [], "image": []}
-    sizes = [13, 26] if quick else [13, 26, 41, 56, 70]
+    sizes = [13, 26] if quick else [13, 26, 41, 56, 70, 75]
     prop = S.wavelet_property(unit_distance=1.0)
     for n in sizes:
         grid = S.wavelet(n)
@@ -297,10 +301,30 @@ def scaling(frames, quick):
             row = {"renderer": rname, "tets": grid.GetNumberOfCells(), "first_frame_s": first,
                    "median_frame_s": median, "tets_per_second": grid.GetNumberOfCells() / median}
             if rname.startswith("ours"):
-                row["gpu_bytes"] = int(sc.mapper.GetGPUMemoryBytes())
+                m = sc.mapper
+                w, h = sc.window.GetSize()
+                row["pieces"] = int(m.GetNumberOfPiecesRendered())
+                row["gpu_bytes"] = int(m.GetGPUMemoryBytes())
+                # what grows with the mesh: less the float image (16 B/pixel) and the Psi table
+                row["gpu_bytes_per_tet"] = (row["gpu_bytes"] - 16 * w * h - (4 * 512 * 512 if m.GetIntegrationMode() == 1 else 0)) / row["tets"]
+                row["cpu_bytes_per_tet"] = m.GetCPUMemoryBytes() / row["tets"]
+                # where the frame goes: the mapper's phases, waiting for the GPU after each
+                m.ProfileFramesOn()
+                profiles = []
+                for k in range(3):
+                    sc.camera.Azimuth(1e-3 if k % 2 == 0 else -1e-3)
+                    sc.window.Render()
+                    profiles.append(m.GetLastFrameProfile())
+                m.ProfileFramesOff()
+                row["profile_s"] = dict(zip(["prepare", "sort", "pieces", "draw", "composite"],
+                                            [float(x) for x in np.median(profiles, axis=0)]))
+            # the same frame with the mesh a few pixels wide: what every cell costs before fragments
+            sc.default_view(dolly=0.02)
+            row["tiny_view_frame_s"] = sc.render_timed(3)[1]
             out["tets"].append(row)
-            print("   scaling %8d tets %-30s median %.3f s (%.2e tets/s)" % (
-                row["tets"], rname, median, row["tets_per_second"]), flush=True)
+            print("   scaling %8d tets %-30s median %.3f s (%.2e tets/s), tiny view %.3f s %s" % (
+                row["tets"], rname, median, row["tets_per_second"], row["tiny_view_frame_s"],
+                row.get("profile_s", "")), flush=True)
         use_mapper(sc, ours(0)(), grid)
         del sc
     grid = S.wavelet(26)
@@ -369,12 +393,25 @@ def markdown(results):
         lines.append("")
     if results.get("scaling"):
         lines += ["## Frame time against the number of tetrahedra (wavelet, 1024x768)", "",
-                  "| tetrahedra | renderer | median (s) | tetrahedra/s | ratio to VTK PT |", "|---|---|---|---|---|"]
+                  "Tiny view: the same mesh a few pixels wide (what each cell costs before fragments).", "",
+                  "| tetrahedra | renderer | median (s) | tetrahedra/s | ratio to VTK PT | tiny view (s) | pieces | CPU B/tet | GPU B/tet |",
+                  "|---|---|---|---|---|---|---|---|---|"]
         vtk_t = {r["tets"]: r["median_frame_s"] for r in results["scaling"]["tets"] if r["renderer"] == "VTK projected tetrahedra"}
         for r in results["scaling"]["tets"]:
-            lines.append("| %d | %s | %.3f | %.3g | %.2f |" % (r["tets"], r["renderer"], r["median_frame_s"],
-                                                             r["tets_per_second"], r["median_frame_s"] / vtk_t[r["tets"]]))
-        lines += ["", "## Frame time against image size (wavelet, 94k tetrahedra)", "",
+            opt = lambda k, f: (f % r[k]) if k in r else "-"
+            lines.append("| %d | %s | %.3f | %.3g | %.2f | %s | %s | %s | %s |" % (
+                r["tets"], r["renderer"], r["median_frame_s"], r["tets_per_second"], r["median_frame_s"] / vtk_t[r["tets"]],
+                opt("tiny_view_frame_s", "%.3f"), opt("pieces", "%d"), opt("cpu_bytes_per_tet", "%.0f"), opt("gpu_bytes_per_tet", "%.0f")))
+        lines += ["", "## Where the frame goes (ours, ProfileFrames: the GPU is waited for after each phase)", "",
+                  "| tetrahedra | renderer | prepare (ms) | sort (ms) | pieces + upload (ms) | draw (ms) | composite (ms) |",
+                  "|---|---|---|---|---|---|---|"]
+        for r in results["scaling"]["tets"]:
+            if "profile_s" in r:
+                p = r["profile_s"]
+                lines.append("| %d | %s | %.1f | %.1f | %.1f | %.1f | %.1f |" % (
+                    r["tets"], r["renderer"], 1e3 * p["prepare"], 1e3 * p["sort"], 1e3 * p["pieces"], 1e3 * p["draw"], 1e3 * p["composite"]))
+        image_tets = results["scaling"]["image"][0]["tets"] if results["scaling"]["image"] else 0
+        lines += ["", "## Frame time against image size (wavelet, %d tetrahedra)" % image_tets, "",
                   "| size | renderer | median (s) |", "|---|---|---|"]
         for r in results["scaling"]["image"]:
             lines.append("| %dx%d | %s | %.3f |" % (r["size"][0], r["size"][1], r["renderer"], r["median_frame_s"]))
@@ -392,7 +429,8 @@ def quick_facts(results):
         for r in scene["renderers"]:
             t = r["options"].get("table", 512 if r["options"].get("mode") == "partial" else None)
             if r["renderer"].startswith("ours") and r["options"].get("mode") == "partial" and t and t >= 512 \
-                    and r["options"].get("split", True) and r["options"].get("sort") is None:
+                    and r["options"].get("split", True) and r["options"].get("sort") is None \
+                    and r["options"].get("sample_distance", 1) == 1:
                 if r["error_float_rgba"]["max"] > 1 / 255.0:
                     failures.append("%s: %s error %.4f > 1/255" % (scene["name"], r["renderer"], r["error_float_rgba"]["max"]))
     return failures
