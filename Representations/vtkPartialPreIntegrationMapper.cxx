@@ -134,6 +134,8 @@ public:
   std::vector<uint32_t> Order;       // drawn cells, back to front
   std::vector<uint32_t> CellNodes;   // per drawn cell: first node > its min scalar, first >= its max
   std::vector<uint32_t> Pieces;      // what is drawn, back to front: cell, interval (ppi::OrderPieces)
+  // what Order and Pieces were made for: reused while the view and the data stay the same
+  std::vector<double> OrderKey, PiecesKey;
   ppi::DepthSorter Sorter;
   vtkNew<vtkDataSetTriangleFilter> Tetrahedralize; // for inputs with other cells
   vtkMTimeType TetrahedralizedTime = 0;
@@ -199,6 +201,8 @@ public:
     this->Convention = -1;
     this->PsiTextureSize = 0;
     this->Context = nullptr;
+    this->OrderKey.clear();
+    this->PiecesKey.clear();
   }
 };
 
@@ -715,8 +719,14 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     eyeMC[c] /= eyeMC[3];
   }
   const size_t ncells = I.Tets.size() / 4;
-  this->LastSortCycles = 0;
-  if (this->DepthSortMode == TOPOLOGICAL)
+  const std::vector<double> orderKey = { eyeMC[0], eyeMC[1], eyeMC[2], dirMC[0], dirMC[1],
+    dirMC[2], static_cast<double>(perspective), static_cast<double>(this->DepthSortMode),
+    static_cast<double>(I.GeometryTime), static_cast<double>(this->GeometryUploadCount) };
+  if (orderKey == I.OrderKey && I.Order.size() == ncells)
+  {
+    // the same view of the same mesh (a re-render, a transfer function edit): the same order
+  }
+  else if (this->DepthSortMode == TOPOLOGICAL)
   {
     if (I.Neighbors.size() != I.Tets.size())
     {
@@ -729,20 +739,34 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   }
   else if (this->DepthSortMode == POWER_DISTANCE)
   {
+    this->LastSortCycles = 0;
     I.Sorter.SortPower(I.Spheres.data(), I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
   }
   else
   {
+    this->LastSortCycles = 0;
     I.Sorter.Sort(I.Centroids.data(), ncells, eyeMC, dirMC, perspective, I.Order);
+  }
+  if (orderKey != I.OrderKey)
+  {
+    I.OrderKey = orderKey;
+    I.PiecesKey.clear();
+    ++this->SortCount;
   }
   phase(1, false);
 
   // 6. What is drawn: the cells, split into pieces between nodes where nodes cut them.
   const bool split = this->SplitAtTransferFunctionNodes && I.NeedsSplit &&
     this->IntegrationMode != AVERAGE && !I.CellData;
-  ppi::OrderPieces(I.Order, I.CellNodes.data(), split, I.NodePositions, I.Planes.data(),
-    I.Points.data(), I.Tets.data(), eyeMC, dirMC, perspective, I.Pieces);
-  I.PieceTB.Upload(I.Pieces, GL_RG32UI);
+  const std::vector<double> piecesKey = { static_cast<double>(split),
+    static_cast<double>(this->TransferFunctionUploadCount) };
+  if (piecesKey != I.PiecesKey)
+  {
+    ppi::OrderPieces(I.Order, I.CellNodes.data(), split, I.NodePositions, I.Planes.data(),
+      I.Points.data(), I.Tets.data(), eyeMC, dirMC, perspective, I.Pieces);
+    I.PieceTB.Upload(I.Pieces, GL_RG32UI);
+    I.PiecesKey = piecesKey;
+  }
   const size_t npieces = I.Pieces.size() / 2;
   phase(2, true);
 

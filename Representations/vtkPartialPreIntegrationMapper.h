@@ -226,6 +226,8 @@ public:
   vtkGetMacro(TransferFunctionUploadCount, int);
   vtkGetMacro(PsiTableUploadCount, int);
   vtkGetMacro(ShaderBuildCount, int);
+  /// Visibility sorts done: a render of an unchanged view of unchanged cells reuses the order.
+  vtkGetMacro(SortCount, int);
   ///@}
 
 protected:
@@ -246,6 +248,7 @@ protected:
   int TransferFunctionUploadCount = 0;
   int PsiTableUploadCount = 0;
   int ShaderBuildCount = 0;
+  int SortCount = 0;
   int PsiTableSize = 512;
   int TransferFunctionSize = 4096;
   int LastImageSize[2] = { 0, 0 };
