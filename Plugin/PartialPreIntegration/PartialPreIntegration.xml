@@ -114,6 +114,29 @@
         distance (exact for Delaunay meshes). Cell Centre: the distance of each
         cell's centre, as ParaView's Projected Tetra.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ImageSampleDistance"
+                            label="Image Sample Distance"
+                            command="SetImageSampleDistance"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="16" />
+        <Documentation>Render the volume at 1/d of the view's resolution and
+        magnify it (bilinear). 1 renders every pixel. Each ray's integral stays
+        exact; the image gets coarser and the fragment work falls as 1/d^2.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="InteractiveImageSampleDistance"
+                            label="Interactive Image Sample Distance"
+                            command="SetInteractiveImageSampleDistance"
+                            number_of_elements="1"
+                            default_values="2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="16" />
+        <Documentation>The same for interactive renders (the render window's
+        desired update rate at least 1 frame per second, as VTK's interactors
+        set it while the mouse moves). 1 turns the trade off; still renders are
+        not affected.</Documentation>
+      </DoubleVectorProperty>
       <!-- end of PartialPreIntegrationRepresentation -->
     </RepresentationProxy>
 
@@ -145,6 +168,8 @@
             <Property name="SplitAtTransferFunctionNodes" />
             <Property name="AttenuationConvention" />
             <Property name="DepthSortMode" />
+            <Property name="ImageSampleDistance" />
+            <Property name="InteractiveImageSampleDistance" />
             <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
@@ -175,6 +200,8 @@
             <Property name="SplitAtTransferFunctionNodes" />
             <Property name="AttenuationConvention" />
             <Property name="DepthSortMode" />
+            <Property name="ImageSampleDistance" />
+            <Property name="InteractiveImageSampleDistance" />
             <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"

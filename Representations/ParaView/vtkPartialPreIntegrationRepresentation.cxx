@@ -38,6 +38,8 @@ vtkPPIForwardSettingMacro(PsiTableSize, int)
 vtkPPIForwardSettingMacro(SplitAtTransferFunctionNodes, bool)
 vtkPPIForwardSettingMacro(AttenuationConvention, int)
 vtkPPIForwardSettingMacro(DepthSortMode, int)
+vtkPPIForwardSettingMacro(ImageSampleDistance, double)
+vtkPPIForwardSettingMacro(InteractiveImageSampleDistance, double)
 
 //------------------------------------------------------------------------------
 vtkPartialPreIntegrationRepresentation::vtkPartialPreIntegrationRepresentation()

@@ -66,6 +66,10 @@ public:
   int GetAttenuationConvention();
   void SetDepthSortMode(int mode);
   int GetDepthSortMode();
+  void SetImageSampleDistance(double distance);
+  double GetImageSampleDistance();
+  void SetInteractiveImageSampleDistance(double distance);
+  double GetInteractiveImageSampleDistance();
   ///@}
 
   /**

@@ -18,7 +18,8 @@ loaded_png = os.path.join(temp, "TestParaViewState-loaded.png")
 # ScalarOpacityUnitDistance is the stock volume representation's property,
 # shared with ours (one way: stock -> ours); PPIScalarOpacityUnitDistance shows
 # ours in the "Partial Pre-Integration" group of the GUI.
-SETTINGS = {"IntegrationMode": "Average", "PsiTableSize": 64, "ScalarOpacityUnitDistance": 2.5}
+SETTINGS = {"IntegrationMode": "Average", "PsiTableSize": 64, "ScalarOpacityUnitDistance": 2.5,
+            "InteractiveImageSampleDistance": 3.0}
 check = P.Checks("TestParaViewState (%s)" % ("load" if load else "save"))
 P.load_plugin(plugin, globals())
 messages = P.Messages()
@@ -58,9 +59,11 @@ else:
     check(unit == 2.5, "the representation's vtkVolumeProperty has unit distance %g" % unit)
     image = P.screenshot(v, loaded_png)
     m = P.mapper(display)
-    check(m.GetIntegrationMode() == 0 and m.GetPsiTableSize() == 64,
-          "the mapper has the restored settings (%d, %d)" % (m.GetIntegrationMode(),
-                                                            m.GetPsiTableSize()))
+    check(m.GetIntegrationMode() == 0 and m.GetPsiTableSize() == 64 and
+          m.GetInteractiveImageSampleDistance() == 3.0,
+          "the mapper has the restored settings (%d, %d, %g)" % (m.GetIntegrationMode(),
+                                                                m.GetPsiTableSize(),
+                                                                m.GetInteractiveImageSampleDistance()))
     error = S.compare_with_baseline(image, saved_png)
     check(error <= S.IMAGE_THRESHOLD, "image after loading vs before saving: error %g" % error)
     default = S.compare_with_baseline(image, os.path.join(
