@@ -215,14 +215,10 @@ void main()
   {
     discard;
   }
-  if (dScalarNear.y > 0.0)
-  {
-    tIn = max(tIn, -faceScalarNear.y / dScalarNear.y);
-  }
-  else if (dScalarNear.y < 0.0)
-  {
-    tOut = min(tOut, -faceScalarNear.y / dScalarNear.y);
-  }
+  // the near plane (one division: the shader pays for both sides of a branch)
+  float tNear = -faceScalarNear.y / (dScalarNear.y != 0.0 ? dScalarNear.y : 1.0);
+  tIn = dScalarNear.y > 0.0 ? max(tIn, tNear) : tIn;
+  tOut = dScalarNear.y < 0.0 ? min(tOut, tNear) : tOut;
 #ifdef PPI_SPLIT
   {
     // a piece of a cell that nodes cut: the part of the segment where the
@@ -230,14 +226,12 @@ void main()
     // compute their common bound identically: they share the cell and the triangle)
     float s0 = faceScalarNear.x;
     float ds = dScalarNear.x;
-    if (ds != 0.0)
-    {
-      float ta = (interval.z - s0) / ds;
-      float tb = (interval.w - s0) / ds;
-      tIn = max(tIn, min(ta, tb));
-      tOut = min(tOut, max(ta, tb));
-    }
-    else if (s0 < interval.z || s0 > interval.w)
+    float r = 1.0 / (ds != 0.0 ? ds : 1.0);
+    float ta = (interval.z - s0) * r;
+    float tb = (interval.w - s0) * r;
+    tIn = ds != 0.0 ? max(tIn, min(ta, tb)) : tIn;
+    tOut = ds != 0.0 ? min(tOut, max(ta, tb)) : tOut;
+    if (ds == 0.0 && (s0 < interval.z || s0 > interval.w))
     {
       discard;
     }
