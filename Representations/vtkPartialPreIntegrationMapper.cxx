@@ -572,17 +572,20 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     {
       I.ConstantTau = I.ConstantTau && v[3] == I.TF.Values.front()[3];
     }
-    // the nodes in float as the GPU sees them and, per point (cell data: per
-    // cell), the first node > s and >= s: the nodes strictly inside a cell's
-    // scalar range are [min of the first, max of the second), and the cell is
-    // one piece (its first interval) or, split, one per interval
-    I.NodePositions.assign(nodes.begin(), nodes.end());
+    // The nodes the GPU sees, in float: those where the function bends by
+    // more than 1/2048 in colour or 1e-3 (relative) in attenuation (a smooth
+    // colour map of hundreds of nodes needs a few); and, per point (cell data:
+    // per cell), the first node > s and >= s: the nodes strictly inside a
+    // cell's scalar range are [min of the first, max of the second), and the
+    // cell is one piece (its first interval) or, split, one per interval.
+    I.NodePositions.clear();
     I.NodeValues.clear();
-    for (const auto& v : I.TF.Values)
+    for (const size_t k : ppi::KeyNodes(I.TF, 1.0 / 2048.0, 1e-3))
     {
+      I.NodePositions.push_back(static_cast<float>(nodes[k]));
       for (int c = 0; c < 4; ++c)
       {
-        I.NodeValues.push_back(static_cast<float>(std::min(v[c], 1e30)));
+        I.NodeValues.push_back(static_cast<float>(std::min(I.TF.Values[k][c], 1e30)));
       }
     }
     const std::vector<float>& positions = I.NodePositions;
@@ -926,7 +929,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     prog->SetUniformi("nodePositions", I.NodePositionTB.Unit);
     I.NodeValueTB.Activate(win);
     prog->SetUniformi("nodeValues", I.NodeValueTB.Unit);
-    prog->SetUniformi("nodeCount", static_cast<int>(I.TF.Nodes.size()));
+    prog->SetUniformi("nodeCount", static_cast<int>(I.NodePositions.size()));
     if (this->IntegrationMode == EXACT)
     {
       static const std::vector<float> series = ppi::PsiSeriesCoefficients(5);

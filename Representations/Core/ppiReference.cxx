@@ -10,6 +10,54 @@
 
 namespace ppi
 {
+std::vector<size_t> KeyNodes(const TransferFunction& tf, double colourTolerance, double tauTolerance)
+{
+  const size_t n = tf.Nodes.size();
+  std::vector<size_t> kept;
+  if (n == 0)
+  {
+    return kept;
+  }
+  // is every node strictly between a and b on the straight line from a to b?
+  const auto straight = [&tf, colourTolerance, tauTolerance](size_t a, size_t b) {
+    const double xa = tf.Nodes[a], xb = tf.Nodes[b];
+    const auto& va = tf.Values[a];
+    const auto& vb = tf.Values[b];
+    for (size_t i = a + 1; i < b; ++i)
+    {
+      const double w = (tf.Nodes[i] - xa) / (xb - xa);
+      const auto& v = tf.Values[i];
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!(std::fabs(v[c] - ((1 - w) * va[c] + w * vb[c])) <= colourTolerance))
+        {
+          return false;
+        }
+      }
+      const double big = std::max({ va[3], vb[3], v[3] });
+      if (!std::isfinite(big) || big >= 1e30 ||
+        !(std::fabs(v[3] - ((1 - w) * va[3] + w * vb[3])) <= tauTolerance * big))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  const size_t window = 64; // merge at most this many intervals into one
+  kept.push_back(0);
+  for (size_t a = 0; a + 1 < n;)
+  {
+    size_t b = a + 1;
+    while (b + 1 < n && b + 1 - a <= window && straight(a, b + 1))
+    {
+      ++b;
+    }
+    kept.push_back(b);
+    a = b;
+  }
+  return kept;
+}
+
 std::array<double, 4> TransferFunction::Evaluate(double s) const
 {
   if (this->Nodes.empty())

@@ -4,7 +4,10 @@
 // scalars, nodes and eyes (perspective and parallel, eyes inside the node
 // range and outside it); each ray is marched through the cell and the
 // intervals it visits are compared with the list. Also: uncut cells and cells
-// without split are one piece, their first interval.
+// without split are one piece, their first interval. And ppi::KeyNodes, the
+// nodes cells are split at: within tolerance of the full function at every
+// node, kinks and infinite attenuations kept, straight runs merged.
+#include "ppiReference.h"
 #include "ppiSort.h"
 #include "ppiTetra.h"
 
@@ -172,5 +175,61 @@ int main()
     }
   }
   std::printf("%d cells (%d cut), %d rays: %d failures\n", 400, cutCells, rays, failures);
+
+  // key nodes of random functions: smooth runs, kinks, straight runs, infinite attenuation
+  const double colourTolerance = 1.0 / 2048.0, tauTolerance = 1e-3;
+  size_t before = 0, after = 0;
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    ppi::TransferFunction tf;
+    const int n = 2 + trial % 300;
+    const double bend = trial % 4 == 0 ? 0.0 : 1.0; // 0: every channel straight
+    for (int i = 0; i < n; ++i)
+    {
+      const double t = double(i) / (n - 1);
+      tf.Nodes.push_back(37.0 + 240.0 * t);
+      tf.Values.push_back({ 0.2 + 0.7 * bend * t * t, 0.1 + 0.8 * t, 0.3 + 0.3 * bend * std::cos(3 * t),
+        (trial % 5 == 1 && i == n / 2) ? HUGE_VAL : 5.0 * (1.0 + bend * std::sin(2 * t)) });
+    }
+    const int kink = trial % 3 == 0 && n > 4 ? n / 3 : -1;
+    if (kink >= 0)
+    {
+      tf.Values[kink][1] += 0.01; // a bend of 0.01 at one node
+    }
+    const std::vector<size_t> kept = ppi::KeyNodes(tf, colourTolerance, tauTolerance);
+    before += n;
+    after += kept.size();
+    Check(!kept.empty() && kept.front() == 0 && kept.back() == size_t(n - 1),
+      "key nodes keep the first and the last", trial);
+    Check(std::is_sorted(kept.begin(), kept.end()), "key nodes in order", trial);
+    Check(kink < 0 || std::find(kept.begin(), kept.end(), size_t(kink)) != kept.end(),
+      "a bend of 0.01 is kept", trial);
+    if (bend == 0.0 && trial % 5 != 1)
+    {
+      Check(kept.size() <= size_t(2 + (n - 1) / 64) + (kink >= 0 ? 3 : 0), // a bump: its neighbours too
+        "straight runs are merged (at most 64 intervals at a time)", trial);
+    }
+    ppi::TransferFunction reduced;
+    for (const size_t k : kept)
+    {
+      reduced.Nodes.push_back(tf.Nodes[k]);
+      reduced.Values.push_back(tf.Values[k]);
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      const auto full = tf.Values[i];
+      const auto approx = reduced.Evaluate(tf.Nodes[i]);
+      bool ok = true;
+      for (int c = 0; c < 3; ++c)
+      {
+        ok = ok && std::fabs(full[c] - approx[c]) <= colourTolerance * (1 + 1e-12);
+      }
+      ok = ok && (std::isinf(full[3]) ? std::isinf(approx[3])
+                                        : std::fabs(full[3] - approx[3]) <= tauTolerance * 10.0 + 1e-12);
+      Check(ok, "the reduced function is within tolerance at every node", trial);
+    }
+  }
+  std::printf("key nodes: %zu of %zu kept over 200 functions; %d failures in all\n", after, before,
+    failures);
   return failures == 0 ? 0 : 1;
 }

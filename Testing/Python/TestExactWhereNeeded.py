@@ -116,6 +116,23 @@ sc3.window.Render()
 e = S.errors(sc3.float_image(), ex3)
 check(m3.GetLastRenderCellScalars() and e["max"] <= 1 / 255.0, "cell-data path used, max error %.2g" % e["max"])
 
+# 4b. a smooth colour map of 256 nodes: cells are split only where it bends
+# (ppi::KeyNodes, 1/2048 in colour), so far fewer pieces, still within 1/255
+prop5 = S.simple_property(((0.0, 0.2), (0.6, 0.8), (1.0, 0.3)), unit_distance=0.3)
+cmap = prop5.GetRGBTransferFunction(0)
+cmap.RemoveAllPoints()
+for i in range(256):
+    t = i / 255.0
+    cmap.AddRGBPoint(t, 0.27 + 0.7 * t * t, 0.1 + 0.8 * np.sin(1.5 * t), 0.33 + 0.3 * np.cos(3 * t))
+m5 = S.vtkPartialPreIntegrationMapper()
+sc5 = S.Scene(grid, prop5, m5, size=(W, H))
+sc5.default_view()
+sc5.window.Render()
+e = S.errors(sc5.float_image(), sc5.exact())
+cells, pieces = m5.GetNumberOfCellsRendered(), m5.GetNumberOfPiecesRendered()
+check(e["max"] <= 1 / 255.0 and pieces < 3 * cells,
+      "256-node smooth colour map: max error %.2g, %d pieces for %d cells" % (e["max"], pieces, cells))
+
 # 5. only the work a scene needs, nothing rebuilt that did not change
 prop4 = S.simple_property(((-1.0, 0.1), (2.0, 0.6)))  # no node inside any cell's range
 m4 = S.vtkPartialPreIntegrationMapper()

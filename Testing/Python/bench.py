@@ -282,6 +282,39 @@ def measure_scene(name, grid, prop, view, size, renderers, frames, outdir):
             "renderers": rows}
 
 
+def colormap_series(frames, quick):
+    """Colour maps of many smooth nodes (as ParaView's presets have): the wavelet at
+    1024x768 with its opacity function and a colour map of 2..256 nodes."""
+    out = []
+    n = 13 if quick else 26
+    grid = S.wavelet(n)
+    for nodes in ([4, 256] if quick else [4, 16, 64, 256]):
+        prop = S.wavelet_property(unit_distance=1.0)
+        cmap = prop.GetRGBTransferFunction(0)
+        cmap.RemoveAllPoints()
+        for i in range(nodes):
+            t = i / (nodes - 1.0)
+            cmap.AddRGBPoint(37 + 240 * t, 0.27 + 0.7 * t * t, 0.1 + 0.8 * np.sin(1.5 * t), 0.33 + 0.3 * np.cos(3 * t))
+        sc = S.Scene(grid, prop, ours(1)(), size=(256, 192) if quick else (1024, 768))
+        sc.default_view()
+        exact = sc.exact()
+        for rname, make in [("ours partial pre-integration", ours(1)), ("VTK projected tetrahedra", vtk_pt)]:
+            use_mapper(sc, make(), grid)
+            sc.default_view()
+            first, median = sc.render_timed(frames)
+            rgb, _ = sc.rgb()
+            row = {"renderer": rname, "tets": grid.GetNumberOfCells(), "colour_nodes": nodes,
+                   "median_frame_s": median, "error_8bit_rgb": S.errors(S.window_rgba(rgb), exact[..., :3])}
+            if rname.startswith("ours"):
+                row["pieces"] = int(sc.mapper.GetNumberOfPiecesRendered())
+            out.append(row)
+            print("   colour map %3d nodes %-30s median %.3f s  max %.4f %s" % (
+                nodes, rname, median, row["error_8bit_rgb"]["max"], row.get("pieces", "")), flush=True)
+        use_mapper(sc, ours(0)(), grid)
+        del sc
+    return out
+
+
 def scaling(frames, quick):
     """Frame time against the number of tetrahedra (wavelet refined) and against image size."""
     out = {"tets": [], "image": []}
@@ -410,6 +443,14 @@ def markdown(results):
                 p = r["profile_s"]
                 lines.append("| %d | %s | %.1f | %.1f | %.1f | %.1f | %.1f |" % (
                     r["tets"], r["renderer"], 1e3 * p["prepare"], 1e3 * p["sort"], 1e3 * p["pieces"], 1e3 * p["draw"], 1e3 * p["composite"]))
+        if results.get("colormap"):
+            lines += ["", "## Colour maps of many smooth nodes (wavelet, 1024x768)", "",
+                      "| colour nodes | renderer | median (s) | ratio to VTK PT | max error | pieces |", "|---|---|---|---|---|---|"]
+            vtk_c = {r["colour_nodes"]: r["median_frame_s"] for r in results["colormap"] if r["renderer"] == "VTK projected tetrahedra"}
+            for r in results["colormap"]:
+                lines.append("| %d | %s | %.3f | %.2f | %.4f | %s |" % (
+                    r["colour_nodes"], r["renderer"], r["median_frame_s"], r["median_frame_s"] / vtk_c[r["colour_nodes"]],
+                    r["error_8bit_rgb"]["max"], r.get("pieces", "-")))
         image_tets = results["scaling"]["image"][0]["tets"] if results["scaling"]["image"] else 0
         lines += ["", "## Frame time against image size (wavelet, %d tetrahedra)" % image_tets, "",
                   "| size | renderer | median (s) |", "|---|---|---|"]
@@ -455,8 +496,20 @@ def main():
     ap.add_argument("--replot", action="store_true", help="only rewrite results.md and trade.png")
     ap.add_argument("--scaling-only", action="store_true",
                     help="rerun only the scaling series into an existing results.json")
+    ap.add_argument("--colormap-only", action="store_true",
+                    help="rerun only the colour-map series into an existing results.json")
     args = ap.parse_args()
     if args.replot:
+        replot(args.out)
+        return 0
+    if args.colormap_only:
+        path = os.path.join(args.out, "results.json")
+        with open(path) as f:
+            results = json.load(f)
+        results["colormap"] = colormap_series(args.frames, False)
+        results["colormap_date"] = time.strftime("%Y-%m-%d %H:%M")
+        with open(path, "w") as f:
+            json.dump(results, f, indent=1)
         replot(args.out)
         return 0
     if args.scaling_only:
@@ -465,6 +518,7 @@ def main():
             results = json.load(f)
         results["scaling"] = scaling(args.frames, False)
         results["scaling_date"] = time.strftime("%Y-%m-%d %H:%M")
+        results["colormap"] = colormap_series(args.frames, False)
         with open(path, "w") as f:
             json.dump(results, f, indent=1)
         replot(args.out)
@@ -482,6 +536,7 @@ def main():
         results["scenes"].append(res)
     if not args.no_scaling:
         results["scaling"] = scaling(args.frames, args.quick)
+        results["colormap"] = colormap_series(args.frames, args.quick)
     with open(os.path.join(args.out, "results.json"), "w") as f:
         json.dump(results, f, indent=1)
     with open(os.path.join(args.out, "results.md"), "w") as f:
