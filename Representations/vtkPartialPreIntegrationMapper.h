@@ -76,11 +76,13 @@ public:
 
   ///@{
   /**
-   * Split each segment at every colour and opacity node it crosses and
+   * Split each segment at the colour and opacity nodes it crosses and
    * integrate the pieces separately: exact for piecewise-linear transfer
-   * functions (up to the table error). On by default; the split loop is only
-   * compiled in when some node falls inside some cell's scalar range. Not used
-   * by AVERAGE mode.
+   * functions (up to the table error). Only nodes where the function bends
+   * by more than 1/2048 in colour or 1e-3 (relative) in attenuation count
+   * (ppi::KeyNodes). A cell that such nodes cut is drawn once per interval
+   * between them (ppi::OrderPieces); other cells once. On by default. Not
+   * used by AVERAGE mode.
    */
   vtkSetMacro(SplitAtTransferFunctionNodes, bool);
   vtkGetMacro(SplitAtTransferFunctionNodes, bool);

@@ -1,9 +1,10 @@
 //VTK::System::Dec
 //PPI::Defines
-// Projects one tetrahedron: fetches its corners, builds its barycentric
-// half-spaces in view coordinates and emits only the faces through which
-// view rays leave the cell. Each covered pixel thus gets exactly one fragment
-// per cell, and the fragment shader finds the whole ray segment.
+// Projects one piece of a tetrahedron (the whole cell, or the part of it
+// between two transfer-function nodes): fetches its corners, builds its
+// barycentric half-spaces in view coordinates and emits only the faces
+// through which view rays leave the cell. Each covered pixel thus gets
+// exactly one fragment per piece, and the fragment shader finds the segment.
 layout(points) in;
 layout(triangle_strip, max_vertices = 6) out;
 

@@ -77,10 +77,11 @@
                          number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool" />
-        <Documentation>Split each ray segment at every colour and opacity
-        node it crosses and integrate the pieces separately: exact for
-        piecewise-linear transfer functions, so narrow opacity peaks inside
-        cells are not lost. Costs time only where nodes cut cells.</Documentation>
+        <Documentation>Split each ray segment at the colour and opacity
+        nodes it crosses (those where the function bends) and integrate the
+        pieces separately: exact for piecewise-linear transfer functions, so
+        narrow opacity peaks inside cells are not lost. Costs time only where
+        nodes cut cells.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AttenuationConvention"
                          label="Attenuation Convention"
