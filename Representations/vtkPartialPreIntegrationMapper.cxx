@@ -43,9 +43,11 @@
 #include "ppiTetraVS.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -104,6 +106,14 @@ struct TextureBuffer
   }
 };
 
+template <size_t N>
+std::array<double, N> NoKey()
+{
+  std::array<double, N> key;
+  key.fill(std::numeric_limits<double>::quiet_NaN());
+  return key;
+}
+
 // column-major float copy of a row-major VTK matrix, as glUniformMatrix4fv wants
 void ToGL(const vtkMatrix4x4* m, float out[16])
 {
@@ -135,7 +145,9 @@ public:
   std::vector<uint32_t> CellNodes;   // per drawn cell: first node > its min scalar, first >= its max
   std::vector<uint32_t> Pieces;      // what is drawn, back to front: cell, interval (ppi::OrderPieces)
   // what Order and Pieces were made for: reused while the view and the data stay the same
-  std::vector<double> OrderKey, PiecesKey;
+  // (NaN: nothing made yet; NaN never compares equal, no allocation per frame)
+  std::array<double, 10> OrderKey = NoKey<10>();
+  std::array<double, 2> PiecesKey = NoKey<2>();
   ppi::DepthSorter Sorter;
   vtkNew<vtkDataSetTriangleFilter> Tetrahedralize; // for inputs with other cells
   vtkMTimeType TetrahedralizedTime = 0;
@@ -201,8 +213,8 @@ public:
     this->Convention = -1;
     this->PsiTextureSize = 0;
     this->Context = nullptr;
-    this->OrderKey.clear();
-    this->PiecesKey.clear();
+    this->OrderKey = NoKey<10>();
+    this->PiecesKey = NoKey<2>();
   }
 };
 
@@ -722,7 +734,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     eyeMC[c] /= eyeMC[3];
   }
   const size_t ncells = I.Tets.size() / 4;
-  const std::vector<double> orderKey = { eyeMC[0], eyeMC[1], eyeMC[2], dirMC[0], dirMC[1],
+  const std::array<double, 10> orderKey = { eyeMC[0], eyeMC[1], eyeMC[2], dirMC[0], dirMC[1],
     dirMC[2], static_cast<double>(perspective), static_cast<double>(this->DepthSortMode),
     static_cast<double>(I.GeometryTime), static_cast<double>(this->GeometryUploadCount) };
   if (orderKey == I.OrderKey && I.Order.size() == ncells)
@@ -753,7 +765,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   if (orderKey != I.OrderKey)
   {
     I.OrderKey = orderKey;
-    I.PiecesKey.clear();
+    I.PiecesKey = NoKey<2>();
     ++this->SortCount;
   }
   phase(1, false);
@@ -761,7 +773,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   // 6. What is drawn: the cells, split into pieces between nodes where nodes cut them.
   const bool split = this->SplitAtTransferFunctionNodes && I.NeedsSplit &&
     this->IntegrationMode != AVERAGE && !I.CellData;
-  const std::vector<double> piecesKey = { static_cast<double>(split),
+  const std::array<double, 2> piecesKey = { static_cast<double>(split),
     static_cast<double>(this->TransferFunctionUploadCount) };
   if (piecesKey != I.PiecesKey)
   {

@@ -3,9 +3,8 @@ between the camera and the wavelet volume must look as it does alone, with the
 stock "Volume" representation (checked first: the test is sound) and with
 "Partial Pre-Integration".
 
-DISABLED in CMakeLists.txt: vtkPartialPreIntegrationMapper does not depth-test
-its fragments against the opaque geometry (it draws the volume over it).
-Enable it once the mapper does.
+The mapper cuts each segment at the opaque depth it reads from the
+framebuffer, so the sphere hides what lies behind it.
 Usage: pvpython TestParaViewOpaqueGeometry.py PLUGIN.so TEMPDIR"""
 import os
 import sys

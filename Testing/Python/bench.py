@@ -502,23 +502,16 @@ def main():
     if args.replot:
         replot(args.out)
         return 0
-    if args.colormap_only:
+    if args.colormap_only or args.scaling_only:
+        # rerun series into an existing results.json
         path = os.path.join(args.out, "results.json")
         with open(path) as f:
             results = json.load(f)
+        if args.scaling_only:
+            results["scaling"] = scaling(args.frames, False)
+            results["scaling_date"] = time.strftime("%Y-%m-%d %H:%M")
         results["colormap"] = colormap_series(args.frames, False)
         results["colormap_date"] = time.strftime("%Y-%m-%d %H:%M")
-        with open(path, "w") as f:
-            json.dump(results, f, indent=1)
-        replot(args.out)
-        return 0
-    if args.scaling_only:
-        path = os.path.join(args.out, "results.json")
-        with open(path) as f:
-            results = json.load(f)
-        results["scaling"] = scaling(args.frames, False)
-        results["scaling_date"] = time.strftime("%Y-%m-%d %H:%M")
-        results["colormap"] = colormap_series(args.frames, False)
         with open(path, "w") as f:
             json.dump(results, f, indent=1)
         replot(args.out)
