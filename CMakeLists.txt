@@ -43,20 +43,8 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(ppi_warnings -Wall -Wextra)
 
-# VTK-free maths core: Psi, the exact segment integral, the table, the exact
-# reference renderer and the depth sort.
-add_library(PPICore STATIC
-  Representations/Core/ppiPsi.cxx
-  Representations/Core/ppiReference.cxx
-  Representations/Core/ppiSort.cxx
-  Representations/Core/ppiTetra.cxx)
-target_include_directories(PPICore PUBLIC "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>")
-target_link_libraries(PPICore PUBLIC Threads::Threads)
-target_compile_options(PPICore PRIVATE ${ppi_warnings})
-set_target_properties(PPICore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(PPICore PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/Representations/Core>")
-install(TARGETS PPICore EXPORT PartialPreIntegration ARCHIVE DESTINATION lib)
+# Core/: the VTK-free maths core (PPICore), used by everything below.
+add_subdirectory(Core)
 
 # GL redirect for OSMesa contexts in a GLVND process (headless rendering).
 add_subdirectory(Representations/GLRedirect)
@@ -101,8 +89,23 @@ file(WRITE "${CMAKE_BINARY_DIR}/${PPI_PYTHON_DIR}/partialpreintegration/__init__
 install(FILES "${CMAKE_BINARY_DIR}/${PPI_PYTHON_DIR}/partialpreintegration/__init__.py"
   DESTINATION "${PPI_PYTHON_DIR}/partialpreintegration")
 
-if (PPI_WITH_PARAVIEW AND EXISTS "${CMAKE_SOURCE_DIR}/Plugin/CMakeLists.txt")
-  add_subdirectory(Plugin)
+if (PPI_WITH_PARAVIEW)
+  # The plugin lives in Plugin/ (its paraview.plugin; the top-level one links
+  # to it); paraview_plugin_build() adds that directory.
+  paraview_plugin_scan(
+    PLUGIN_FILES            "${CMAKE_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS        ppi_plugins
+    ENABLE_BY_DEFAULT       ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+    PLUGINS              ${ppi_plugins})
+  # Where the plugin's .so is written (build/env.sh's PV_PLUGIN_PATH, the tests):
+  # ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/<subdir>/<plugin>/<plugin>.so
+  set(PPI_PLUGIN_DIR
+    "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/${PARAVIEW_PLUGIN_SUBDIR}/PartialPreIntegration")
 endif ()
 
 # ppi-render, the command-line renderer.
