@@ -3,6 +3,7 @@
 add_library(PPICore STATIC
   ppiPsi.cxx
   ppiReference.cxx
+  ppiTransferFunction.cxx
   ppiSort.cxx
   ppiTetra.cxx)
 target_include_directories(PPICore PUBLIC "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>")

@@ -39,6 +39,9 @@ struct Segment
 };
 Segment IntegrateSegment(double tauF, double tauB, double D, double cF, double cB);
 
+/// Order of the series the GPU's closed-form mode evaluates for a + b < 1/4.
+constexpr int PsiSeriesOrder = 5;
+
 /// Coefficients c[n(n+1)/2 + k] of Psi = sum_{n<=maxOrder} sum_k c a^(n-k) b^k
 /// (the series used for a + b < 1), for the GPU's closed-form mode.
 std::vector<float> PsiSeriesCoefficients(int maxOrder);

@@ -13,30 +13,14 @@
 #ifndef ppiReference_h
 #define ppiReference_h
 
-#include <array>
+#include "ppiTransferFunction.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace ppi
 {
-/// Piecewise-linear transfer function: colour and attenuation (per world unit)
-/// at sorted nodes, linear in between, clamped outside.
-struct TransferFunction
-{
-  std::vector<double> Nodes;
-  std::vector<std::array<double, 4>> Values; // r, g, b, tau
-  std::array<double, 4> Evaluate(double s) const;
-};
-
-/// The nodes that matter for splitting: indices of a subset of tf's nodes
-/// (the first and the last always) such that between two consecutive ones
-/// the function departs from the straight line between them by at most
-/// colourTolerance in r, g, b and by tauTolerance times the largest
-/// attenuation involved in tau (nodes with an infinite attenuation are kept).
-/// A colour map of 256 smooth nodes thus splits cells at a few of them.
-std::vector<std::size_t> KeyNodes(const TransferFunction& tf, double colourTolerance, double tauTolerance);
-
 /// Composite the exact integral of one linear-scalar segment (scalar sF at the
 /// front, sB at the back, length D) behind what rgba already holds
 /// (premultiplied, front to back). Splits at every node of tf in (sF, sB).

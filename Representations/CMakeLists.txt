@@ -18,9 +18,12 @@ vtk_module_add_module(PartialPreIntegration::vtkPartialPreIntegration
     vtkPartialPreIntegrationReference
   SOURCES
     ppiVTKTransferFunction.cxx
+    vtkPartialPreIntegrationMapperInternals.cxx
     ${shader_sources}
   PRIVATE_HEADERS
-    ppiVTKTransferFunction.h)
+    ppiGLTextureBuffer.h
+    ppiVTKTransferFunction.h
+    vtkPartialPreIntegrationMapperInternals.h)
 vtk_module_link(PartialPreIntegration::vtkPartialPreIntegration PRIVATE PPICore)
 # The headless window loads libEGL and libOSMesa at run time.
 vtk_module_link(PartialPreIntegration::vtkPartialPreIntegration PRIVATE ${CMAKE_DL_LIBS})

@@ -7,7 +7,7 @@
 #ifndef ppiVTKTransferFunction_h
 #define ppiVTKTransferFunction_h
 
-#include "ppiReference.h"
+#include "ppiTransferFunction.h"
 
 #include <string>
 
@@ -15,13 +15,6 @@ class vtkVolumeProperty;
 
 namespace ppi
 {
-/// How opacity becomes attenuation per unit length.
-enum class Attenuation
-{
-  Linear,     ///< tau = opacity / unit distance (VTK's unstructured-grid mappers)
-  Logarithmic ///< tau = -ln(1 - opacity) / unit distance (image volume rendering)
-};
-
 /// Sub-intervals per transfer-function interval with the logarithmic
 /// convention, where tau is not linear between nodes.
 constexpr int LogarithmicSubdivisions = 32;

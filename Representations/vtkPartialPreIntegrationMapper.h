@@ -18,6 +18,17 @@
  * unstructured-grid mappers. The first component of the selected scalars is
  * used, with point or cell data.
  *
+ * Why a vtkOpenGLProjectedTetrahedraMapper: it is the projected-tetrahedra
+ * mapper of VTK's OpenGL backend, so code that asks for one (ParaView's
+ * unstructured-grid volume representation, IsSupported checks) takes this
+ * class in its place. Of its superclass it uses the input and scalar
+ * selection (SetScalarMode, SelectScalarArray) only: the visibility sort
+ * (Get/SetVisibilitySort), UseFloatingPointFrameBuffer (the buffer here is
+ * always float) and its shaders are not used.
+ *
+ * Settings out of their range are clamped to it (vtkSetClampMacro), for every
+ * setting.
+ *
  * @sa vtkOpenGLProjectedTetrahedraMapper vtkUnstructuredGridPartialPreIntegration
  */
 #ifndef vtkPartialPreIntegrationMapper_h
@@ -130,7 +141,7 @@ public:
    * Size N of the N x N Psi table (float texture, N^2 * 4 bytes). Between 2
    * and 4096; default 512 (largest interpolation error 6.4e-5 in Psi).
    */
-  void SetPsiTableSize(int n);
+  vtkSetClampMacro(PsiTableSize, int, 2, 4096);
   vtkGetMacro(PsiTableSize, int);
   ///@}
 
@@ -199,13 +210,22 @@ public:
   vtkGetMacro(LastImageSampleDistance, double);
   ///@}
 
+  /// The phases of a render, in the order they run (GetLastFrameProfile's indices).
+  enum ProfilePhases
+  {
+    PROFILE_PREPARE = 0,   ///< what changed: mesh, scalars, transfer function, uploads
+    PROFILE_SORT = 1,      ///< visibility order
+    PROFILE_PIECES = 2,    ///< pieces of the cells that nodes cut, and their upload
+    PROFILE_DRAW = 3,      ///< drawing the cells (geometry and fragment shaders)
+    PROFILE_COMPOSITE = 4, ///< compositing the volume over the renderer's image
+    NUMBER_OF_PROFILE_PHASES = 5
+  };
+
   ///@{
   /**
    * Frame profile: with ProfileFrames on, each render waits for the GPU after
    * each of its phases (which costs a little) and records their wall times in
-   * seconds: [0] preparing what changed (mesh, scalars, transfer function,
-   * uploads), [1] visibility sort, [2] pieces and their upload, [3] drawing
-   * the cells (geometry and fragment shaders), [4] compositing. Off: all 0.
+   * seconds, indexed by ProfilePhases. Off: all 0.
    */
   vtkSetMacro(ProfileFrames, bool);
   vtkGetMacro(ProfileFrames, bool);
@@ -262,7 +282,7 @@ protected:
   double InteractiveUpdateRate = 1.0;
   double LastImageSampleDistance = 1.0;
   bool ProfileFrames = false;
-  double LastFrameProfile[5] = { 0, 0, 0, 0, 0 };
+  double LastFrameProfile[NUMBER_OF_PROFILE_PHASES] = { 0, 0, 0, 0, 0 };
 
 private:
   vtkPartialPreIntegrationMapper(const vtkPartialPreIntegrationMapper&) = delete;

@@ -4,9 +4,10 @@
 // Integrates the ray segment through one tetrahedron: exact entry and exit
 // (Cyrus-Beck on the barycentric half-spaces and the near plane), scalars at
 // both ends, colour and attenuation from the transfer function, then
-//   PPI_MODE 0: the average colour/attenuation approximation (VTK's),
-//   PPI_MODE 1: partial pre-integration, Psi from the table,
-//   PPI_MODE 2: partial pre-integration, Psi in closed form (float).
+//   PPI_MODE PPI_MODE_AVERAGE: the average colour/attenuation approximation (VTK's),
+//   PPI_MODE PPI_MODE_TABLE: partial pre-integration, Psi from the table,
+//   PPI_MODE PPI_MODE_EXACT: partial pre-integration, Psi in closed form (float).
+// (the mapper defines these and every other constant shared with C++)
 // Features chosen per render by the mapper (only what the scene needs):
 //   PPI_PERSPECTIVE    rays from the eye, else parallel rays
 //   PPI_SPLIT          cells that nodes cut come as one piece per interval
@@ -31,12 +32,14 @@ flat in vec4 intervalValue1; // the function at x_j
 flat in int intervalIndex;   // j
 
 uniform vec3 eyeVC;        // perspective: the eye; parallel: the direction of view
-#if PPI_MODE == 1
+#if PPI_MODE == PPI_MODE_TABLE
 uniform sampler2D psiTexture;
 uniform vec2 psiMap;                        // texture coordinate = u * x + y
 #endif
-#if PPI_MODE == 2
-uniform float psiSeries[21];                // Psi = sum_n sum_k c[n(n+1)/2 + k] a^(n-k) b^k, n <= 5
+#if PPI_MODE == PPI_MODE_EXACT
+#define PPI_PSI_SERIES_SIZE ((PPI_PSI_SERIES_ORDER + 1) * (PPI_PSI_SERIES_ORDER + 2) / 2)
+// Psi = sum_n sum_k c[n(n+1)/2 + k] a^(n-k) b^k, n <= PPI_PSI_SERIES_ORDER
+uniform float psiSeries[PPI_PSI_SERIES_SIZE];
 #endif
 uniform samplerBuffer nodePositions;        // sorted scalar values of the nodes
 uniform samplerBuffer nodeValues;           // rgb, tau at each node
@@ -66,7 +69,7 @@ vec4 transferFunctionAt(float s, int upper)
   return mix(texelFetch(nodeValues, i0), texelFetch(nodeValues, i1), f);
 }
 
-#if PPI_MODE == 2
+#if PPI_MODE == PPI_MODE_EXACT
 // exp(x^2) erfc(x), x >= 0, relative error < 1.2e-7 (Numerical Recipes' erfcc
 // with the exp(-x^2) factor removed analytically).
 float erfcx(float x)
@@ -110,20 +113,20 @@ float dawson(float x)
   return 0.5641895835 * exp(-xp * xp) * sum;
 }
 
-// Psi(a, b) in closed form, float (see Representations/Core/ppiPsi.cxx)
+// Psi(a, b) in closed form, float (see Core/ppiPsi.cxx)
 float psiExact(float a, float b, float zeta)
 {
   float s = a + b;
   if (s < 0.25)
   {
     float value = 0.0;
-    float an[6];
+    float an[PPI_PSI_SERIES_ORDER + 1];
     an[0] = 1.0;
-    for (int n = 1; n < 6; ++n)
+    for (int n = 1; n <= PPI_PSI_SERIES_ORDER; ++n)
     {
       an[n] = an[n - 1] * a;
     }
-    for (int n = 5; n >= 0; --n)
+    for (int n = PPI_PSI_SERIES_ORDER; n >= 0; --n)
     {
       float term = 0.0;
       float bk = 1.0;
@@ -162,7 +165,7 @@ vec4 integrate(vec4 front, vec4 back, float D)
   float a = max(front.a, 0.0) * D;
   float b = max(back.a, 0.0) * D;
   float zeta = exp(-0.5 * (a + b));
-#if PPI_MODE == 0
+#if PPI_MODE == PPI_MODE_AVERAGE
   return vec4(0.5 * (front.rgb + back.rgb) * (1.0 - zeta), 1.0 - zeta);
 #else
   if (a + b < 0.05)
@@ -175,7 +178,7 @@ vec4 integrate(vec4 front, vec4 back, float D)
   }
 #ifdef PPI_CONSTANT_TAU
   float psi = (1.0 - exp(-a)) / a;
-#elif PPI_MODE == 1
+#elif PPI_MODE == PPI_MODE_TABLE
   vec2 u = 1.0 - inversesqrt(1.0 + vec2(a, b));
   float psi = textureLod(psiTexture, u * psiMap.x + psiMap.y, 0.0).r;
 #else

@@ -47,8 +47,8 @@ void main()
 {
   uvec2 piece = texelFetch(pieceTexture, gl_PrimitiveIDIn).xy;
   int cell = int(piece.x);
-  int j = int(piece.y & 0x7fffffffu);
-  bool clip = piece.y >= 0x80000000u;
+  int j = int(piece.y & ~PPI_PIECE_CLIP);
+  bool clip = (piece.y & PPI_PIECE_CLIP) != 0u;
   uvec4 ids = texelFetch(tetTexture, cell);
   vec4 p[4];
   p[0] = texelFetch(pointTexture, int(ids.x));

@@ -7,7 +7,7 @@
 // without split are one piece, their first interval. And ppi::KeyNodes, the
 // nodes cells are split at: within tolerance of the full function at every
 // node, kinks and infinite attenuations kept, straight runs merged.
-#include "ppiReference.h"
+#include "ppiTransferFunction.h"
 #include "ppiSort.h"
 #include "ppiTetra.h"
 
@@ -77,9 +77,34 @@ int main()
       lo = std::min(lo, double(points[4 * k + 3]));
       hi = std::max(hi, double(points[4 * k + 3]));
     }
-    const uint32_t cellNodes[2] = { Interval(nodes, lo),
-      static_cast<uint32_t>(std::lower_bound(nodes.begin(), nodes.end(), float(hi)) - nodes.begin()) };
+    // the mapper's cut-cell rule (ppi::NodeBrackets, ppi::CellNodes), checked
+    // against its definition: a node strictly inside the corners' range cuts the cell
+    std::vector<uint32_t> brackets, cellNodesRule;
+    ppi::NodeBrackets(nodes, points.data() + 3, 4, 4, brackets);
+    const bool anyCut =
+      ppi::CellNodes(tets, 1, false, brackets, points.data() + 3, 4, cellNodesRule);
+    const uint32_t* cellNodes = cellNodesRule.data();
     const bool cut = cellNodes[0] < cellNodes[1];
+    bool inside = false;
+    for (float x : nodes)
+    {
+      inside = inside || (x > lo && x < hi);
+    }
+    Check(cut == inside && anyCut == cut, "a cell is cut exactly where a node lies inside its range", trial);
+    Check(cellNodes[0] == Interval(nodes, lo), "the first interval holds the smallest corner", trial);
+    Check(!cut || (nodes[cellNodes[0]] > lo && nodes[cellNodes[1] - 1] < hi &&
+                    (cellNodes[1] == nodes.size() || nodes[cellNodes[1]] >= hi)),
+      "the nodes inside are [first, last)", trial);
+    std::vector<uint32_t> cellDataNodes;
+    Check(!ppi::CellNodes(tets, 1, true, brackets, points.data() + 3, 4, cellDataNodes) &&
+        cellDataNodes[0] == cellDataNodes[1],
+      "one value per cell (cell data): never cut", trial);
+    std::vector<float> nanCorner = points;
+    nanCorner[4 * (trial % 4) + 3] = std::nanf("");
+    ppi::NodeBrackets(nodes, nanCorner.data() + 3, 4, 4, brackets);
+    std::vector<uint32_t> nanNodes;
+    Check(!ppi::CellNodes(tets, 1, false, brackets, nanCorner.data() + 3, 4, nanNodes),
+      "a cell with a non-finite corner (not drawn) is never cut", trial);
     cutCells += cut;
 
     // the eye: outside the cell, at distance 2..6, or (parallel) a direction
@@ -177,7 +202,8 @@ int main()
   std::printf("%d cells (%d cut), %d rays: %d failures\n", 400, cutCells, rays, failures);
 
   // key nodes of random functions: smooth runs, kinks, straight runs, infinite attenuation
-  const double colourTolerance = 1.0 / 2048.0, tauTolerance = 1e-3;
+  const double colourTolerance = ppi::KeyNodeColourTolerance;
+  const double tauTolerance = ppi::KeyNodeTauTolerance;
   size_t before = 0, after = 0;
   for (int trial = 0; trial < 200; ++trial)
   {
@@ -196,7 +222,7 @@ int main()
     {
       tf.Values[kink][1] += 0.01; // a bend of 0.01 at one node
     }
-    const std::vector<size_t> kept = ppi::KeyNodes(tf, colourTolerance, tauTolerance);
+    const std::vector<size_t> kept = ppi::KeyNodes(tf);
     before += n;
     after += kept.size();
     Check(!kept.empty() && kept.front() == 0 && kept.back() == size_t(n - 1),

@@ -33,8 +33,8 @@ mapper = P.mapper(display)
 render(v, "start")
 expect_no_error("the default scene")
 
-# Settings the mapper does not accept: an error that names the value; the
-# mapper keeps its setting.
+# Settings out of the mapper's range: an error that names the value; the
+# mapper clamps it to its range.
 display.IntegrationMode = 7
 render(v, "mode7")
 expect_error("IntegrationMode = 7", "IntegrationMode = 7", "not accepted")
@@ -43,7 +43,8 @@ for size in (1, 5000):
     display.PsiTableSize = size
     render(v, "psi%d" % size)
     expect_error("PsiTableSize = %d" % size, "PsiTableSize", str(size))
-    check(mapper.GetPsiTableSize() == 512, "PsiTableSize kept at %d" % mapper.GetPsiTableSize())
+    clamped = min(max(size, 2), 4096)  # the mapper clamps every setting to its range
+    check(mapper.GetPsiTableSize() == clamped, "PsiTableSize clamped to %d" % mapper.GetPsiTableSize())
 display.PsiTableSize = 512
 messages.take()
 

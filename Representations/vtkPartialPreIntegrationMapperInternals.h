@@ -1,0 +1,162 @@
+/**
+ * @file vtkPartialPreIntegrationMapperInternals.h
+ * @brief The private state of vtkPartialPreIntegrationMapper and one method
+ * per phase of its Render(): what is uploaded and what it was built from, so
+ * each phase redoes only the work that changed.
+ */
+#ifndef vtkPartialPreIntegrationMapperInternals_h
+#define vtkPartialPreIntegrationMapperInternals_h
+
+#include "vtkPartialPreIntegrationMapper.h"
+
+#include "ppiGLTextureBuffer.h"
+#include "ppiSort.h"
+#include "ppiTransferFunction.h"
+
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkTextureObject.h"
+
+#include <array>
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkUnstructuredGrid;
+class vtkVolume;
+class vtkVolumeProperty;
+
+class vtkPartialPreIntegrationMapper::Internals
+{
+public:
+  using Mapper = vtkPartialPreIntegrationMapper;
+
+  /// What one frame draws: the camera, the image and the features it needs.
+  struct Frame
+  {
+    bool Perspective = true;
+    int ViewSize[2] = { 0, 0 };   // the renderer's tile
+    int ViewOrigin[2] = { 0, 0 };
+    int ImageSize[2] = { 0, 0 };  // the volume's image (ViewSize / SampleDistance)
+    double SampleDistance = 1.0;
+    vtkNew<vtkMatrix4x4> MCVC;    // re-centred model to view
+    vtkMatrix4x4* VCDC = nullptr; // view to clip (the camera's)
+    double NearPlaneVC[4] = { 0, 0, 0, 0 };
+    double EyeVC[3] = { 0, 0, 0 };
+    double EyeMC[4] = { 0, 0, 0, 1 }; // the eye (parallel: unused) in re-centred model coordinates
+    double DirMC[4] = { 0, 0, -1, 0 }; // the direction of view there
+    bool Split = false;
+    bool Opaque = false;
+    bool NeedPsi = false;
+  };
+
+  /// Wall time of each phase (Mapper::ProfilePhases), waiting for the GPU when asked.
+  class Profile
+  {
+  public:
+    explicit Profile(Mapper* self);
+    void Phase(int phase, bool gl);
+
+  private:
+    Mapper* Self;
+    std::chrono::steady_clock::time_point Start;
+  };
+
+  // Phases of Render(), in order. Each returns false when nothing can be drawn.
+  vtkUnstructuredGrid* Tetrahedra(Mapper* self, vtkUnstructuredGrid* input);
+  void UseWindow(vtkOpenGLRenderWindow* win);
+  bool UpdateMesh(Mapper* self, vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* win);
+  bool UpdateScalars(Mapper* self, vtkUnstructuredGrid* input, vtkDataArray* scalars,
+    bool cellData, bool force);
+  bool UpdateTransferFunction(Mapper* self, vtkVolumeProperty* property, bool force, bool& changed);
+  void Upload(Mapper* self, bool geometry, bool scalars, bool transferFunction, vtkDataArray* array);
+  void UpdatePsiTable(Mapper* self, vtkOpenGLRenderWindow* win, Frame& frame);
+  bool SetUpFrame(Mapper* self, vtkRenderer* renderer, vtkVolume* volume,
+    vtkOpenGLRenderWindow* win, Frame& frame);
+  void Sort(Mapper* self, const Frame& frame);
+  void UpdatePieces(Mapper* self, Frame& frame);
+  bool HasOpaqueGeometry(Mapper* self, vtkRenderer* renderer);
+  bool ReadyProgram(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame);
+  void CopyOpaqueDepth(vtkOpenGLRenderWindow* win, const Frame& frame);
+  void DrawCells(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame, Profile& profile);
+  void CompositeImage(vtkOpenGLRenderWindow* win, const Frame& frame);
+  void RecordFrame(Mapper* self, const Frame& frame);
+
+  void Release(vtkWindow* win);
+  size_t CPUMemoryBytes() const;
+
+  // CPU copy of the mesh, re-centred on Center for float precision
+  double Center[3] = { 0, 0, 0 };
+  std::vector<float> Points;         // xyz + point scalar
+  std::vector<uint32_t> Tets;        // 4 point ids per drawn cell
+  std::vector<float> CellScalars;    // per drawn cell, when cell data
+  std::vector<float> Centroids;      // xyz per drawn cell
+  std::vector<double> Spheres;       // circumcentre xyz, |c|^2 - r^2 per drawn cell
+  std::vector<float> Planes;         // barycentric half-spaces, 16 per drawn cell
+  std::vector<int32_t> Neighbors;    // 4 per drawn cell, built on demand (topological sort)
+  std::vector<uint32_t> PowerOrder;
+  std::vector<vtkIdType> CellIds;    // input cell id per drawn cell
+  std::vector<uint32_t> Order;       // drawn cells, back to front
+  std::vector<uint32_t> PointNodes;  // per point (or cell): ppi::NodeBrackets
+  std::vector<uint32_t> CellNodes;   // per drawn cell: ppi::CellNodes
+  std::vector<uint32_t> Pieces;      // what is drawn, back to front: cell, interval (ppi::OrderPieces)
+  // what Order and Pieces were made for: reused while the view and the data stay the same
+  // (NaN: nothing made yet; NaN never compares equal, no allocation per frame)
+  std::array<double, 10> OrderKey = NoKey<10>();
+  std::array<double, 2> PiecesKey = NoKey<2>();
+  ppi::DepthSorter Sorter;
+  vtkNew<vtkDataSetTriangleFilter> Tetrahedralize; // for inputs with other cells
+  vtkMTimeType TetrahedralizedTime = 0;
+  vtkIdType NonFiniteScalars = 0;
+  bool CellData = false;
+  double ScalarRange[2] = { 0, 1 };
+
+  // what the uploaded state was built from
+  vtkMTimeType GeometryTime = 0;
+  vtkMTimeType ScalarTime = 0;
+  vtkDataArray* ScalarArray = nullptr;
+  vtkMTimeType TransferFunctionTime = 0;
+  double UnitDistance = -1;
+  int Channels = 0;
+  vtkVolumeProperty* Property = nullptr;
+  int Convention = -1;
+  ppi::TransferFunction TF;      // what the GPU integrates (and the reference)
+  bool NeedsSplit = false;       // some node strictly inside some cell's scalar range
+  bool ConstantTau = false;      // one attenuation everywhere
+  int TransferFunctionSamples = 0;
+  int PsiTextureSize = 0;
+  vtkOpenGLRenderWindow* Context = nullptr;
+
+  ppi::GLTextureBuffer PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB;
+  std::vector<float> NodePositions, NodeValues; // the key nodes, as uploaded
+  vtkNew<vtkTextureObject> PsiTexture;
+  vtkNew<vtkTextureObject> DepthTexture; // opaque geometry's depth, this viewport
+  int DepthSize[2] = { 0, 0 };
+  bool WarnedMultisample = false;
+  vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
+  int FramebufferSize[2] = { 0, 0 };
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+  vtkShaderProgram* Program = nullptr;
+  std::string ProgramKey;
+  std::unique_ptr<vtkOpenGLQuadHelper> Composite;
+
+private:
+  template <size_t N>
+  static std::array<double, N> NoKey()
+  {
+    std::array<double, N> key;
+    key.fill(std::numeric_limits<double>::quiet_NaN());
+    return key;
+  }
+};
+
+#endif
