@@ -110,7 +110,7 @@ float dawson(float x)
   return 0.5641895835 * exp(-xp * xp) * sum;
 }
 
-// Psi(a, b) in closed form, float (see Representations/Core/ppiPsi.cxx)
+// Psi(a, b) in closed form, float (see Core/ppiPsi.cxx)
 float psiExact(float a, float b, float zeta)
 {
   float s = a + b;

@@ -15,7 +15,7 @@ vtk_module_autoinit(TARGETS ppi-render MODULES VTK::RenderingOpenGL2 VTK::Render
 
 # Readers whose VTK modules bring MPI (PLOT3D: IOParallel) or NetCDF/HDF5
 # (Exodus: IOExodus) are modules ppi-render loads only for such files, so that
-# the libraries a render machine needs stay few (README, "Headless").
+# the libraries a render machine needs stay few (docs/headless.md).
 add_library(ppiRenderPLOT3D MODULE ppiRenderReaderPLOT3D.cxx)
 target_link_libraries(ppiRenderPLOT3D PRIVATE VTK::CommonDataModel VTK::IOParallel)
 add_library(ppiRenderExodus MODULE ppiRenderReaderExodus.cxx)

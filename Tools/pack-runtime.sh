@@ -1,6 +1,6 @@
 #!/bin/sh
 # Packs ppi-render and every library it needs that a machine without ParaView
-# lacks into one tar.xz (see README, "Headless").
+# lacks into one tar.xz (see docs/headless.md).
 #
 #   Tools/pack-runtime.sh [--readers] [--mesa] BUILD_DIR OUT.tar.xz
 #   Tools/pack-runtime.sh --check OUT.tar.xz DATA_FILE [ppi-render args...]

@@ -14,7 +14,7 @@
  *
  * The mapper's settings are forwarded one to one. To add one: a Set/Get pair
  * here, one vtkPPIForwardSettingMacro line in the .cxx and one property block
- * in Plugin/PartialPreIntegration.xml (see README.md).
+ * in Plugin/PartialPreIntegration.xml (see docs/paraview.md).
  *
  * @sa vtkPartialPreIntegrationMapper vtkUnstructuredGridVolumeRepresentation
  */
