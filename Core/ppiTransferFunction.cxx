@@ -95,9 +95,9 @@ ScalarFrame ScalarFrame::ForRange(double lo, double hi)
 
 double ScalarFrame::operator()(double x) const
 {
-  if (std::isnan(x))
+  if (!std::isfinite(x))
   {
-    return x;
+    return x; // NaN and infinite scalars stay what they are (their cells are not drawn)
   }
   const double y = (x - this->Shift) * this->Scale;
   return std::max(-Limit, std::min(Limit, y));

@@ -51,7 +51,8 @@ std::vector<std::size_t> KeyNodes(const TransferFunction& tf,
  * in [-1, 1] whatever their offset from zero and their magnitude. Computed
  * in double; values beyond +-Limit in the frame (nodes far outside the data,
  * where the function is constant across the data to within 1/Limit) are
- * clamped to it, which keeps them ordered and finite in float.
+ * clamped to it, which keeps them ordered and finite in float; NaN and
+ * infinite values are left as they are.
  */
 struct ScalarFrame
 {

@@ -1,6 +1,7 @@
 #include "ppiVTKTransferFunction.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
@@ -34,6 +35,65 @@ bool HasShapedSegments(vtkColorTransferFunction* ctf, vtkPiecewiseFunction* pwf)
   }
   return false;
 }
+}
+
+bool SelectScalars(vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection,
+  std::string& error)
+{
+  selection = ScalarSelection();
+  const int n = array->GetNumberOfComponents();
+  vtkColorTransferFunction* ctf =
+    property && property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0) : nullptr;
+  if (n == 1 || !ctf)
+  {
+    return true;
+  }
+  switch (ctf->GetVectorMode())
+  {
+    case vtkScalarsToColors::MAGNITUDE:
+      selection.Magnitude = true;
+      return true;
+    case vtkScalarsToColors::COMPONENT:
+      selection.Component = ctf->GetVectorComponent();
+      if (selection.Component < 0 || selection.Component >= n)
+      {
+        error = "component " + std::to_string(selection.Component) + " of the colour function's "
+          "VectorComponent is not in the array " + (array->GetName() ? array->GetName() : "") +
+          " of " + std::to_string(n) + " components";
+        return false;
+      }
+      return true;
+    default:
+      error = "the colour function's VectorMode RGBCOLORS (direct colours) is not supported "
+              "for volumes; use MAGNITUDE or COMPONENT";
+      return false;
+  }
+}
+
+void ScalarValues(vtkDataArray* array, const ScalarSelection& selection,
+  const std::vector<vtkIdType>* ids, std::vector<double>& values)
+{
+  const size_t count = ids ? ids->size() : static_cast<size_t>(array->GetNumberOfTuples());
+  const int n = array->GetNumberOfComponents();
+  values.resize(count);
+  for (size_t k = 0; k < count; ++k)
+  {
+    const vtkIdType i = ids ? (*ids)[k] : static_cast<vtkIdType>(k);
+    if (selection.Magnitude)
+    {
+      double sum = 0.0;
+      for (int c = 0; c < n; ++c)
+      {
+        const double v = array->GetComponent(i, c);
+        sum += v * v;
+      }
+      values[k] = std::sqrt(sum);
+    }
+    else
+    {
+      values[k] = array->GetComponent(i, selection.Component);
+    }
+  }
 }
 
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],

@@ -9,8 +9,12 @@
 
 #include "ppiTransferFunction.h"
 
-#include <string>
+#include "vtkType.h"
 
+#include <string>
+#include <vector>
+
+class vtkDataArray;
 class vtkVolumeProperty;
 
 namespace ppi
@@ -28,6 +32,34 @@ constexpr int LogarithmicSubdivisions = 32;
  * at shapedSamples + 1 nodes instead. dataRange extends the domain when clamping is off.
  * Returns false with a message for an invalid property (unit distance <= 0).
  */
+/**
+ * Which value of each tuple of a (possibly multi-component) array is
+ * volume-rendered, as VTK's projected-tetrahedra mapper and ParaView's
+ * Coloring choose it: one-component arrays give their value; otherwise the
+ * colour function's VectorMode: MAGNITUDE the Euclidean norm of all
+ * components, COMPONENT the component VectorComponent. A grey (one-channel)
+ * property takes component 0.
+ */
+struct ScalarSelection
+{
+  int Component = 0;      ///< COMPONENT mode: this component
+  bool Magnitude = false; ///< MAGNITUDE mode (arrays of more than one component)
+  bool operator==(const ScalarSelection& o) const
+  {
+    return this->Component == o.Component && this->Magnitude == o.Magnitude;
+  }
+};
+
+/// The selection for array under property. false with a message for one that
+/// cannot be rendered (a component beyond the array, RGBCOLORS mode).
+bool SelectScalars(vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection,
+  std::string& error);
+
+/// values[i] = the selected value of tuple ids[i] (all tuples when ids is
+/// nullptr), in double.
+void ScalarValues(vtkDataArray* array, const ScalarSelection& selection,
+  const std::vector<vtkIdType>* ids, std::vector<double>& values);
+
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
   Attenuation convention, int shapedSamples, TransferFunction& tf, std::string& error);
 }

@@ -141,14 +141,14 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   }
   const bool newContext = I.Context != win;
   const bool geometryChanged = I.UpdateMesh(this, input, win);
-  const bool scalarsChanged =
-    I.UpdateScalars(this, input, scalars, cellFlag == 1, geometryChanged || newContext);
-  bool tfChanged = false;
-  if (I.Tets.empty() ||
+  bool scalarsChanged = false, tfChanged = false;
+  if (!I.UpdateScalars(this, scalars, cellFlag == 1, property, geometryChanged || newContext,
+        scalarsChanged) ||
+    I.Tets.empty() ||
     !I.UpdateTransferFunction(this, property, scalarsChanged || newContext, tfChanged) ||
     I.TF.Nodes.empty())
   {
-    return; // no cells, an invalid property, or no opacity anywhere: nothing is visible
+    return; // unusable scalars, no cells, an invalid property or no opacity: nothing to draw
   }
   I.Context = win;
   I.Upload(this, geometryChanged, scalarsChanged, tfChanged, scalars);

@@ -2,7 +2,6 @@
 
 #include "ppiPsi.h"
 #include "ppiTetra.h"
-#include "ppiVTKTransferFunction.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -196,54 +195,59 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateMesh(Mapper* self, vtkUnst
   return true;
 }
 
-// The scalar of each point (or drawn cell), in float, and their finite range.
-bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(
-  Mapper* self, vtkUnstructuredGrid* input, vtkDataArray* scalars, bool cellData, bool force)
+// The scalar of each point (or drawn cell): the selected value of each tuple
+// (ppi::SelectScalars), computed in double and stored in float in the frame of
+// the data's finite range (ppi::ScalarFrame), whatever their offset from zero.
+bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self,
+  vtkDataArray* scalars, bool cellData, vtkVolumeProperty* property,
+  bool force, bool& changed)
 {
-  if (!force && this->ScalarArray == scalars && this->ScalarTime == scalars->GetMTime() &&
-    this->CellData == cellData)
+  ppi::ScalarSelection selection;
+  std::string error;
+  if (!ppi::SelectScalars(property, scalars, selection, error))
   {
+    vtkErrorWithObjectMacro(self, "Cannot volume render the array "
+        << (scalars->GetName() ? scalars->GetName() : "(unnamed)") << ": " << error);
     return false;
   }
+  changed = force || this->ScalarArray != scalars || this->ScalarTime != scalars->GetMTime() ||
+    this->CellData != cellData || !(this->Selection == selection);
+  if (!changed)
+  {
+    return true;
+  }
   this->CellData = cellData;
-  const int comp = 0;
+  this->Selection = selection;
+  std::vector<double> values;
+  ppi::ScalarValues(scalars, selection, cellData ? &this->CellIds : nullptr, values);
   double lo = VTK_DOUBLE_MAX, hi = VTK_DOUBLE_MIN;
+  vtkIdType nonFinite = 0;
+  for (const double s : values)
+  {
+    if (std::isfinite(s))
+    {
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    nonFinite += !std::isfinite(s);
+  }
+  this->ScalarRange[0] = lo;
+  this->ScalarRange[1] = hi;
+  this->ValueFrame = ppi::ScalarFrame::ForRange(lo, hi);
   if (cellData)
   {
-    this->CellScalars.resize(this->CellIds.size());
-    for (size_t k = 0; k < this->CellIds.size(); ++k)
+    this->CellScalars.resize(values.size());
+    for (size_t k = 0; k < values.size(); ++k)
     {
-      const double s = scalars->GetComponent(this->CellIds[k], comp);
-      this->CellScalars[k] = static_cast<float>(s);
-      if (std::isfinite(s))
-      {
-        lo = std::min(lo, s);
-        hi = std::max(hi, s);
-      }
+      this->CellScalars[k] = static_cast<float>(this->ValueFrame(values[k]));
     }
   }
   else
   {
-    const vtkIdType np = input->GetNumberOfPoints();
-    for (vtkIdType i = 0; i < np; ++i)
+    for (size_t i = 0; i < values.size(); ++i)
     {
-      const double s = scalars->GetComponent(i, comp);
-      this->Points[4 * i + 3] = static_cast<float>(s);
-      if (std::isfinite(s))
-      {
-        lo = std::min(lo, s);
-        hi = std::max(hi, s);
-      }
+      this->Points[4 * i + 3] = static_cast<float>(this->ValueFrame(values[i]));
     }
-  }
-  this->ScalarRange[0] = lo;
-  this->ScalarRange[1] = hi;
-  vtkIdType nonFinite = 0;
-  const vtkIdType nvalues =
-    cellData ? static_cast<vtkIdType>(this->CellScalars.size()) : input->GetNumberOfPoints();
-  for (vtkIdType i = 0; i < nvalues; ++i)
-  {
-    nonFinite += !std::isfinite(cellData ? this->CellScalars[i] : this->Points[4 * i + 3]);
   }
   if (nonFinite && nonFinite != this->NonFiniteScalars)
   {
@@ -296,13 +300,13 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
   {
     this->ConstantTau = this->ConstantTau && v[3] == this->TF.Values.front()[3];
   }
-  // the nodes the GPU sees, in float: those where the function bends (a smooth
-  // colour map of hundreds of nodes needs a few)
+  // the nodes the GPU sees, in float and in the scalars' frame: those where the
+  // function bends (a smooth colour map of hundreds of nodes needs a few)
   this->NodePositions.clear();
   this->NodeValues.clear();
   for (const size_t k : ppi::KeyNodes(this->TF))
   {
-    this->NodePositions.push_back(static_cast<float>(nodes[k]));
+    this->NodePositions.push_back(static_cast<float>(this->ValueFrame(nodes[k])));
     for (int c = 0; c < 4; ++c)
     {
       this->NodeValues.push_back(static_cast<float>(std::min(this->TF.Values[k][c], 1e30)));

@@ -12,6 +12,7 @@
 #include "ppiGLTextureBuffer.h"
 #include "ppiSort.h"
 #include "ppiTransferFunction.h"
+#include "ppiVTKTransferFunction.h"
 
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkMatrix4x4.h"
@@ -75,8 +76,7 @@ public:
   vtkUnstructuredGrid* Tetrahedra(Mapper* self, vtkUnstructuredGrid* input);
   void UseWindow(vtkOpenGLRenderWindow* win);
   bool UpdateMesh(Mapper* self, vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* win);
-  bool UpdateScalars(Mapper* self, vtkUnstructuredGrid* input, vtkDataArray* scalars,
-    bool cellData, bool force);
+  bool UpdateScalars(Mapper* self, vtkDataArray* scalars, bool cellData, vtkVolumeProperty* property, bool force, bool& changed);
   bool UpdateTransferFunction(Mapper* self, vtkVolumeProperty* property, bool force, bool& changed);
   void Upload(Mapper* self, bool geometry, bool scalars, bool transferFunction, vtkDataArray* array);
   void UpdatePsiTable(Mapper* self, vtkOpenGLRenderWindow* win, Frame& frame);
@@ -96,9 +96,9 @@ public:
 
   // CPU copy of the mesh, re-centred on Center for float precision
   double Center[3] = { 0, 0, 0 };
-  std::vector<float> Points;         // xyz + point scalar
+  std::vector<float> Points;         // xyz + point scalar (in ValueFrame)
   std::vector<uint32_t> Tets;        // 4 point ids per drawn cell
-  std::vector<float> CellScalars;    // per drawn cell, when cell data
+  std::vector<float> CellScalars;    // per drawn cell, when cell data (in ValueFrame)
   std::vector<float> Centroids;      // xyz per drawn cell
   std::vector<double> Spheres;       // circumcentre xyz, |c|^2 - r^2 per drawn cell
   std::vector<float> Planes;         // barycentric half-spaces, 16 per drawn cell
@@ -118,7 +118,9 @@ public:
   vtkMTimeType TetrahedralizedTime = 0;
   vtkIdType NonFiniteScalars = 0;
   bool CellData = false;
-  double ScalarRange[2] = { 0, 1 };
+  double ScalarRange[2] = { 0, 1 };   // of the finite values, in data units
+  ppi::ScalarFrame ValueFrame;             // data units -> what float32 holds on the GPU
+  ppi::ScalarSelection Selection;     // which value of each tuple
 
   // what the uploaded state was built from
   vtkMTimeType GeometryTime = 0;

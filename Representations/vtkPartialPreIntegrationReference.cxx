@@ -100,9 +100,16 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   {
     input->GetPoint(i, &points[3 * i]);
   }
+  ppi::ScalarSelection selection;
+  std::string error;
+  if (!ppi::SelectScalars(property, scalars, selection, error))
+  {
+    vtkErrorMacro("Cannot integrate the array " << (scalars->GetName() ? scalars->GetName() : "")
+                                                << ": " << error);
+    return false;
+  }
   std::vector<int64_t> tets;
-  std::vector<double> values;
-  double range[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
+  std::vector<vtkIdType> cellIds;
   vtkIdType npts;
   const vtkIdType* ids;
   vtkIdType skipped = 0;
@@ -115,23 +122,15 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
       continue;
     }
     tets.insert(tets.end(), ids, ids + 4);
-    if (cellData)
-    {
-      values.push_back(scalars->GetComponent(c, 0));
-    }
+    cellIds.push_back(c);
   }
   if (skipped)
   {
     vtkErrorMacro(<< skipped << " cells are not tetrahedra and are ignored");
   }
-  if (!cellData)
-  {
-    values.resize(input->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-    {
-      values[i] = scalars->GetComponent(i, 0);
-    }
-  }
+  std::vector<double> values;
+  ppi::ScalarValues(scalars, selection, cellData ? &cellIds : nullptr, values);
+  double range[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
   for (double v : values)
   {
     if (std::isfinite(v))
@@ -141,7 +140,6 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
     }
   }
   ppi::TransferFunction tf;
-  std::string error;
   const ppi::Attenuation convention = this->AttenuationConvention == 0
     ? ppi::Attenuation::Linear
     : ppi::Attenuation::Logarithmic;
@@ -149,6 +147,17 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   {
     vtkErrorMacro("Invalid volume property: " << error);
     return false;
+  }
+  // integrate in the frame of the data's range, as the mapper does (precision
+  // for data far from zero)
+  const ppi::ScalarFrame frame = ppi::ScalarFrame::ForRange(range[0], range[1]);
+  for (double& v : values)
+  {
+    v = frame(v);
+  }
+  for (double& x : tf.Nodes)
+  {
+    x = frame(x);
   }
   ppi::Mesh mesh;
   mesh.Points = points.data();
