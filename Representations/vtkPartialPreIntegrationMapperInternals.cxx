@@ -206,10 +206,15 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self,
   std::string error;
   if (!ppi::SelectScalars(property, scalars, selection, error))
   {
-    vtkErrorWithObjectMacro(self, "Cannot volume render the array "
-        << (scalars->GetName() ? scalars->GetName() : "(unnamed)") << ": " << error);
+    if (error != this->ReportedScalarError) // once, not every frame
+    {
+      vtkErrorWithObjectMacro(self, "Cannot volume render the array "
+          << (scalars->GetName() ? scalars->GetName() : "(unnamed)") << ": " << error);
+      this->ReportedScalarError = error;
+    }
     return false;
   }
+  this->ReportedScalarError.clear();
   changed = force || this->ScalarArray != scalars || this->ScalarTime != scalars->GetMTime() ||
     this->CellData != cellData || !(this->Selection == selection);
   if (!changed)

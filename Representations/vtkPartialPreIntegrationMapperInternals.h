@@ -121,6 +121,7 @@ public:
   double ScalarRange[2] = { 0, 1 };   // of the finite values, in data units
   ppi::ScalarFrame ValueFrame;             // data units -> what float32 holds on the GPU
   ppi::ScalarSelection Selection;     // which value of each tuple
+  std::string ReportedScalarError;    // the last unusable selection reported
 
   // what the uploaded state was built from
   vtkMTimeType GeometryTime = 0;

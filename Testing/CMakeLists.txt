@@ -23,6 +23,7 @@ ppi_add_python_test(TestChangingData TestChangingData.py)
 ppi_add_python_test(TestImageSampleDistance TestImageSampleDistance.py)
 ppi_add_python_test(TestFacePlaneRays TestFacePlaneRays.py)
 ppi_add_python_test(TestScalarOffset TestScalarOffset.py)
+ppi_add_python_test(TestVectorComponents TestVectorComponents.py)
 
 # The same baseline from Python under the headless contexts, no X display
 # (Python loads VTK privately, so OSMesa needs the GL redirect preloaded).
