@@ -33,11 +33,14 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
   lambdas.insert(lambdas.begin(), cuts[0]);
   lambdas.push_back(cuts[1]);
   std::sort(lambdas.begin(), lambdas.end());
-  std::array<double, 4> front = tf.Evaluate(sF);
+  double s0 = sF;
   for (size_t k = 1; k < lambdas.size(); ++k)
   {
     const double s1 = k + 1 == lambdas.size() ? sB : sF + lambdas[k] * (sB - sF);
-    const std::array<double, 4> back = tf.Evaluate(s1);
+    // both ends by the line of the interval the piece lies in (its middle's)
+    const size_t j = tf.Interval(0.5 * (s0 + s1));
+    const std::array<double, 4> front = tf.EvaluateIn(j, s0);
+    const std::array<double, 4> back = tf.EvaluateIn(j, s1);
     const double len = D * (lambdas[k] - lambdas[k - 1]);
     const double transparency = 1.0 - rgba[3];
     Segment seg{ 0, 0 };
@@ -47,7 +50,7 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
       rgba[c] += transparency * seg.Color;
     }
     rgba[3] += transparency * seg.Alpha;
-    front = back;
+    s0 = s1;
   }
 }
 

@@ -53,6 +53,38 @@ std::vector<size_t> KeyNodes(const TransferFunction& tf, double colourTolerance,
   return kept;
 }
 
+std::size_t TransferFunction::Interval(double s) const
+{
+  return static_cast<size_t>(
+    std::upper_bound(this->Nodes.begin(), this->Nodes.end(), s) - this->Nodes.begin());
+}
+
+std::array<double, 4> TransferFunction::EvaluateIn(std::size_t j, double s) const
+{
+  if (this->Nodes.empty())
+  {
+    return { 0, 0, 0, 0 };
+  }
+  if (j == 0)
+  {
+    return this->Values.front();
+  }
+  if (j >= this->Nodes.size())
+  {
+    return this->Values.back();
+  }
+  const double x0 = this->Nodes[j - 1], x1 = this->Nodes[j];
+  const double w = x1 > x0 ? std::max(0.0, std::min(1.0, (s - x0) / (x1 - x0))) : 0.0;
+  std::array<double, 4> v;
+  for (int c = 0; c < 4; ++c)
+  {
+    const double v0 = this->Values[j - 1][c], v1 = this->Values[j][c];
+    // written so that an infinite attenuation at one end stays infinite, never NaN
+    v[c] = w <= 0 ? v0 : (w >= 1 ? v1 : (v0 == v1 ? v0 : (1 - w) * v0 + w * v1));
+  }
+  return v;
+}
+
 std::array<double, 4> TransferFunction::Evaluate(double s) const
 {
   if (this->Nodes.empty())
@@ -63,21 +95,7 @@ std::array<double, 4> TransferFunction::Evaluate(double s) const
   {
     return this->Values.front();
   }
-  if (s >= this->Nodes.back())
-  {
-    return this->Values.back();
-  }
-  const size_t i = std::upper_bound(this->Nodes.begin(), this->Nodes.end(), s) - this->Nodes.begin();
-  const double x0 = this->Nodes[i - 1], x1 = this->Nodes[i];
-  const double w = x1 > x0 ? (s - x0) / (x1 - x0) : 0.0;
-  std::array<double, 4> v;
-  for (int c = 0; c < 4; ++c)
-  {
-    const double v0 = this->Values[i - 1][c], v1 = this->Values[i][c];
-    // written so that an infinite attenuation at one end stays infinite, never NaN
-    v[c] = w <= 0 ? v0 : (w >= 1 ? v1 : (v0 == v1 ? v0 : (1 - w) * v0 + w * v1));
-  }
-  return v;
+  return this->EvaluateIn(this->Interval(s), s);
 }
 
 ScalarFrame ScalarFrame::ForRange(double lo, double hi)

@@ -29,6 +29,14 @@ struct TransferFunction
   std::vector<double> Nodes;
   std::vector<std::array<double, 4>> Values; // r, g, b, tau
   std::array<double, 4> Evaluate(double s) const;
+  /// The index of the interval holding s: j between nodes j-1 and j (0 below
+  /// the first node, the number of nodes above the last).
+  std::size_t Interval(double s) const;
+  /// The linear function of interval j at s (clamped to the interval): both
+  /// ends of a piece that lies in interval j are evaluated by its own line,
+  /// so a value at a node is that interval's limit, whatever the rounding of
+  /// s (a jump at a node, e.g. to an infinite attenuation, stays on its side).
+  std::array<double, 4> EvaluateIn(std::size_t j, double s) const;
 };
 
 /// Tolerances of KeyNodes: how far the function may depart from a straight

@@ -6,37 +6,12 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 
 namespace ppi
 {
-namespace
-{
-// true if the function between nodes is not linear
-bool HasShapedSegments(vtkColorTransferFunction* ctf, vtkPiecewiseFunction* pwf)
-{
-  double node[6];
-  for (int i = 0; ctf && i < ctf->GetSize(); ++i)
-  {
-    ctf->GetNodeValue(i, node);
-    if (node[4] != 0.5 || node[5] != 0.0)
-    {
-      return true;
-    }
-  }
-  for (int i = 0; pwf && i < pwf->GetSize(); ++i)
-  {
-    pwf->GetNodeValue(i, node);
-    if (node[2] != 0.5 || node[3] != 0.0)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-}
-
 bool SelectScalars(vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection,
   std::string& error)
 {
@@ -57,9 +32,9 @@ bool SelectScalars(vtkVolumeProperty* property, vtkDataArray* array, ScalarSelec
       selection.Component = ctf->GetVectorComponent();
       if (selection.Component < 0 || selection.Component >= n)
       {
-        error = "component " + std::to_string(selection.Component) + " of the colour function's "
-          "VectorComponent is not in the array " + (array->GetName() ? array->GetName() : "") +
-          " of " + std::to_string(n) + " components";
+        error = "component " + std::to_string(selection.Component) +
+          " (the colour function's VectorComponent) is not in the array " +
+          (array->GetName() ? array->GetName() : "") + " of " + std::to_string(n) + " components";
         return false;
       }
       return true;
@@ -96,8 +71,80 @@ void ScalarValues(vtkDataArray* array, const ScalarSelection& selection,
   }
 }
 
+namespace
+{
+using Sample = std::array<double, 4>; // r, g, b, opacity
+
+// The property's own colour and opacity at x.
+struct PropertyFunction
+{
+  vtkColorTransferFunction* Color = nullptr; // or
+  vtkPiecewiseFunction* Gray = nullptr;
+  vtkPiecewiseFunction* Opacity = nullptr;
+  bool LogScale = false; // bisect in log10(x)
+
+  Sample operator()(double x) const
+  {
+    Sample v = { 1, 1, 1, 0 };
+    if (this->Color && this->Color->GetSize() > 0)
+    {
+      // the base class's evaluation: the continuous function, also under the
+      // bands of a vtkDiscretizableColorTransferFunction
+      this->Color->vtkColorTransferFunction::GetColor(x, v.data());
+    }
+    else if (this->Gray && this->Gray->GetSize() > 0)
+    {
+      v[0] = v[1] = v[2] = this->Gray->GetValue(x);
+    }
+    v[3] = std::min(1.0, std::max(0.0, this->Opacity->GetValue(x)));
+    return v;
+  }
+
+  double ToParameter(double x) const { return this->LogScale ? std::log10(x) : x; }
+  double FromParameter(double u) const { return this->LogScale ? std::pow(10.0, u) : u; }
+};
+
+bool Straight(const Sample& fa, const Sample& fb, double w, const Sample& f)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!(std::fabs(f[c] - ((1 - w) * fa[c] + w * fb[c])) <= SampleColourTolerance))
+    {
+      return false;
+    }
+  }
+  const double big = std::max({ fa[3], fb[3], f[3] });
+  return std::fabs(f[3] - ((1 - w) * fa[3] + w * fb[3])) <= SampleOpacityTolerance * big;
+}
+
+// Appends the nodes in (a, b] that make the function piecewise linear within
+// tolerance on [a, b]; the straight line is in x, the bisection in the
+// function's parameter (log10 x with a log scale).
+void Refine(const PropertyFunction& f, double a, const Sample& fa, double b, const Sample& fb,
+  double minWidth, std::vector<std::pair<double, Sample>>& out)
+{
+  const double ua = f.ToParameter(a), ub = f.ToParameter(b);
+  bool straight = true;
+  for (int k = 1; k < 8 && straight; ++k)
+  {
+    const double x = f.FromParameter(ua + (ub - ua) * k / 8.0);
+    straight = Straight(fa, fb, (x - a) / (b - a), f(x));
+  }
+  const double um = 0.5 * (ua + ub);
+  const double m = f.FromParameter(um);
+  if (straight || !(ub - ua > minWidth) || !(m > a && m < b))
+  {
+    out.emplace_back(b, fb);
+    return;
+  }
+  const Sample fm = f(m);
+  Refine(f, a, fa, m, fm, minWidth, out);
+  Refine(f, m, fm, b, fb, minWidth, out);
+}
+}
+
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
-  Attenuation convention, int shapedSamples, TransferFunction& tf, std::string& error)
+  Attenuation convention, int maxSamples, TransferFunction& tf, std::string& error)
 {
   tf.Nodes.clear();
   tf.Values.clear();
@@ -112,35 +159,38 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
     error = "ScalarOpacityUnitDistance must be positive and finite";
     return false;
   }
+  PropertyFunction f;
   const bool gray = property->GetColorChannels(0) == 1;
-  vtkColorTransferFunction* ctf = gray ? nullptr : property->GetRGBTransferFunction(0);
-  vtkPiecewiseFunction* gtf = gray ? property->GetGrayTransferFunction(0) : nullptr;
-  vtkPiecewiseFunction* pwf = property->GetScalarOpacity(0);
-  if (!pwf || pwf->GetSize() == 0)
+  f.Color = gray ? nullptr : property->GetRGBTransferFunction(0);
+  f.Gray = gray ? property->GetGrayTransferFunction(0) : nullptr;
+  f.Opacity = property->GetScalarOpacity(0);
+  if (!f.Opacity || f.Opacity->GetSize() == 0)
   {
     return true; // no opacity: empty function, nothing is visible
   }
   std::set<double> xs;
   double node[6];
-  for (int i = 0; ctf && i < ctf->GetSize(); ++i)
+  for (int i = 0; f.Color && i < f.Color->GetSize(); ++i)
   {
-    ctf->GetNodeValue(i, node);
+    f.Color->GetNodeValue(i, node);
     xs.insert(node[0]);
   }
-  for (int i = 0; gtf && i < gtf->GetSize(); ++i)
+  for (vtkPiecewiseFunction* pwf : { f.Gray, f.Opacity })
   {
-    gtf->GetNodeValue(i, node);
-    xs.insert(node[0]);
+    for (int i = 0; pwf && i < pwf->GetSize(); ++i)
+    {
+      pwf->GetNodeValue(i, node);
+      xs.insert(node[0]);
+    }
   }
-  for (int i = 0; i < pwf->GetSize(); ++i)
+  // outside the nodes the function is constant unless clamping is off (zero
+  // there) or above/below-range colours are used: add those steps explicitly
+  const bool clamped = f.Opacity->GetClamping() && (!f.Color || f.Color->GetClamping()) &&
+    (!f.Gray || f.Gray->GetClamping());
+  const bool rangeColours =
+    f.Color && (f.Color->GetUseAboveRangeColor() || f.Color->GetUseBelowRangeColor());
+  if ((!clamped || rangeColours) && dataRange && dataRange[0] <= dataRange[1])
   {
-    pwf->GetNodeValue(i, node);
-    xs.insert(node[0]);
-  }
-  const bool clamped = pwf->GetClamping() && (!ctf || ctf->GetClamping()) && (!gtf || gtf->GetClamping());
-  if (!clamped && dataRange && dataRange[0] <= dataRange[1])
-  {
-    // outside the nodes the function is zero: add the steps explicitly
     const double lo = *xs.begin(), hi = *xs.rbegin();
     if (dataRange[0] < lo)
     {
@@ -153,43 +203,48 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
       xs.insert(std::nextafter(hi, HUGE_VAL));
     }
   }
-  if (HasShapedSegments(ctf, pwf) || (gtf && HasShapedSegments(nullptr, gtf)))
+  f.LogScale = f.Color && f.Color->GetScale() == VTK_CTF_LOG10 && *xs.begin() > 0;
+  const double minWidth =
+    (f.ToParameter(*xs.rbegin()) - f.ToParameter(*xs.begin())) / std::max(1, maxSamples);
+  std::vector<std::pair<double, Sample>> samples;
+  for (auto it = xs.begin(); it != xs.end(); ++it)
   {
-    const double lo = *xs.begin(), hi = *xs.rbegin();
-    const int n = std::max(1, shapedSamples);
-    for (int i = 0; i <= n; ++i)
+    if (it == xs.begin())
     {
-      xs.insert(lo + (hi - lo) * i / static_cast<double>(n));
+      samples.emplace_back(*it, f(*it));
+      continue;
     }
+    const std::pair<double, Sample> a = samples.back();
+    Refine(f, a.first, a.second, *it, f(*it), minWidth, samples);
   }
-  if (convention == Attenuation::Logarithmic && xs.size() > 1)
+  if (convention == Attenuation::Logarithmic && samples.size() > 1)
   {
-    std::vector<double> base(xs.begin(), xs.end());
-    for (size_t i = 0; i + 1 < base.size(); ++i)
+    // tau = -ln(1 - opacity) is not linear where the opacity is: sub-nodes
+    std::vector<std::pair<double, Sample>> fine;
+    for (size_t i = 0; i + 1 < samples.size(); ++i)
     {
+      const double a = samples[i].first, b = samples[i + 1].first;
+      fine.push_back(samples[i]);
       for (int k = 1; k < LogarithmicSubdivisions; ++k)
       {
-        xs.insert(base[i] + (base[i + 1] - base[i]) * k / LogarithmicSubdivisions);
+        const double x = a + (b - a) * k / LogarithmicSubdivisions;
+        if (x > a && x < b)
+        {
+          fine.emplace_back(x, f(x));
+        }
       }
     }
+    fine.push_back(samples.back());
+    samples.swap(fine);
   }
-  for (double x : xs)
+  for (const auto& s : samples)
   {
-    double rgb[3] = { 1, 1, 1 };
-    if (ctf && ctf->GetSize() > 0)
-    {
-      ctf->GetColor(x, rgb);
-    }
-    else if (gtf && gtf->GetSize() > 0)
-    {
-      rgb[0] = rgb[1] = rgb[2] = gtf->GetValue(x);
-    }
-    const double opacity = std::min(1.0, std::max(0.0, pwf->GetValue(x)));
-    tf.Nodes.push_back(x);
+    const double opacity = s.second[3];
     const double tau = convention == Attenuation::Linear
       ? opacity / unit
       : (opacity >= 1.0 ? HUGE_VAL : -std::log1p(-opacity) / unit);
-    tf.Values.push_back({ rgb[0], rgb[1], rgb[2], tau });
+    tf.Nodes.push_back(s.first);
+    tf.Values.push_back({ s.second[0], s.second[1], s.second[2], tau });
   }
   return true;
 }

@@ -1,8 +1,9 @@
 /**
  * @file ppiVTKTransferFunction.h
- * @brief The one conversion of a vtkVolumeProperty into the core's
- * piecewise-linear colour/attenuation function (used by the mapper's texture
- * and by the exact reference, so both see the same function).
+ * @brief The one conversion of a vtkVolumeProperty and a data array into what
+ * the core integrates: the value of each tuple, and the colour/attenuation
+ * function as a piecewise-linear ppi::TransferFunction (used by the mapper's
+ * upload and by the exact reference, so both see the same function).
  */
 #ifndef ppiVTKTransferFunction_h
 #define ppiVTKTransferFunction_h
@@ -19,19 +20,6 @@ class vtkVolumeProperty;
 
 namespace ppi
 {
-/// Sub-intervals per transfer-function interval with the logarithmic
-/// convention, where tau is not linear between nodes.
-constexpr int LogarithmicSubdivisions = 32;
-
-/**
- * tau = opacity / ScalarOpacityUnitDistance, or -ln(1 - opacity) / unit distance
- * (opacity 1: tau = +inf) with the logarithmic convention, which is then made
- * piecewise linear on LogarithmicSubdivisions sub-nodes per interval (the
- * function both the GPU and the reference integrate). Nodes are the union of the colour
- * and opacity nodes; a function with non-default midpoint/sharpness is sampled
- * at shapedSamples + 1 nodes instead. dataRange extends the domain when clamping is off.
- * Returns false with a message for an invalid property (unit distance <= 0).
- */
 /**
  * Which value of each tuple of a (possibly multi-component) array is
  * volume-rendered, as VTK's projected-tetrahedra mapper and ParaView's
@@ -60,8 +48,39 @@ bool SelectScalars(vtkVolumeProperty* property, vtkDataArray* array, ScalarSelec
 void ScalarValues(vtkDataArray* array, const ScalarSelection& selection,
   const std::vector<vtkIdType>* ids, std::vector<double>& values);
 
+/// How closely the piecewise-linear function follows the property's own:
+/// colour within this (absolute, per channel), opacity within
+/// SampleOpacityTolerance times the largest opacity involved.
+constexpr double SampleColourTolerance = 1.0 / 4096.0;
+constexpr double SampleOpacityTolerance = 1e-3;
+
+/// Sub-intervals per interval with the logarithmic convention, where tau is
+/// not linear in the opacity.
+constexpr int LogarithmicSubdivisions = 32;
+
+/**
+ * The property's colour and opacity as the piecewise-linear function of the
+ * scalar that the GPU and the reference integrate. The colour is the
+ * continuous vtkColorTransferFunction the user defined, evaluated as its
+ * GetColor evaluates it (its colour space: RGB, HSV, Lab, CIEDE2000,
+ * Diverging, Step; its scale, linear or log10; midpoint and sharpness); for a
+ * vtkDiscretizableColorTransferFunction, the continuous function underneath
+ * its bands. The opacity is vtkPiecewiseFunction::GetValue (midpoint,
+ * sharpness, log scale). Nodes: the union of the colour and opacity nodes;
+ * each interval is bisected (in log10 of the scalar with a log scale) until
+ * the straight line between its ends is within SampleColourTolerance and
+ * SampleOpacityTolerance of the function at seven points inside, or until
+ * it is 1/maxSamples of the whole range (a step). An RGB function without
+ * midpoint/sharpness is thus used node by node. tau = opacity /
+ * ScalarOpacityUnitDistance, or -ln(1 - opacity) / unit distance with the
+ * logarithmic convention (opacity 1: tau = +inf), then made piecewise linear
+ * on LogarithmicSubdivisions sub-nodes per interval. dataRange extends the
+ * domain where the function differs outside its nodes (clamping off, above-
+ * and below-range colours). Returns false with a message for an invalid
+ * property (unit distance <= 0).
+ */
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
-  Attenuation convention, int shapedSamples, TransferFunction& tf, std::string& error);
+  Attenuation convention, int maxSamples, TransferFunction& tf, std::string& error);
 }
 
 #endif
