@@ -47,7 +47,7 @@ set(ppi_warnings -Wall -Wextra)
 add_subdirectory(Core)
 
 # GL redirect for OSMesa contexts in a GLVND process (headless rendering).
-add_subdirectory(Representations/GLRedirect)
+add_subdirectory(Headless/GLRedirect)
 
 # The VTK module and its Python package `partialpreintegration`.
 set(ppi_module_files "${CMAKE_SOURCE_DIR}/Representations/vtk.module")
