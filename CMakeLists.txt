@@ -49,9 +49,15 @@ add_subdirectory(Core)
 # GL redirect for OSMesa contexts in a GLVND process (headless rendering).
 add_subdirectory(Headless/GLRedirect)
 
-# The VTK module and its Python package `partialpreintegration`.
-set(ppi_module_files "${CMAKE_SOURCE_DIR}/Representations/vtk.module")
-set(ppi_requested_modules PartialPreIntegration::vtkPartialPreIntegration)
+# The VTK modules and their Python package `partialpreintegration`: the mapper
+# (Representations/) and the headless window (Headless/, used by ppi-render and
+# the tests; the mapper and the plugin do not link it).
+set(ppi_module_files
+  "${CMAKE_SOURCE_DIR}/Representations/vtk.module"
+  "${CMAKE_SOURCE_DIR}/Headless/vtk.module")
+set(ppi_requested_modules
+  PartialPreIntegration::vtkPartialPreIntegration
+  PartialPreIntegration::vtkPartialPreIntegrationHeadless)
 if (PPI_WITH_PARAVIEW)
   # The ParaView representation (client-server wrapped by Plugin/).
   list(APPEND ppi_module_files "${CMAKE_SOURCE_DIR}/Representations/ParaView/vtk.module")
@@ -70,6 +76,7 @@ vtk_module_build(
   LICENSE_DESTINATION "share/doc/partialpreintegration"
   VERSION             "${PROJECT_VERSION}")
 target_compile_options(vtkPartialPreIntegration PRIVATE ${ppi_warnings})
+target_compile_options(vtkPartialPreIntegrationHeadless PRIVATE ${ppi_warnings})
 if (PPI_WITH_PARAVIEW)
   target_compile_options(vtkPartialPreIntegrationParaView PRIVATE ${ppi_warnings})
 endif ()
@@ -77,6 +84,7 @@ endif ()
 set(PPI_PYTHON_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages")
 vtk_module_wrap_python(
   MODULES            PartialPreIntegration::vtkPartialPreIntegration
+                     PartialPreIntegration::vtkPartialPreIntegrationHeadless
   PYTHON_PACKAGE     partialpreintegration
   MODULE_DESTINATION "${PPI_PYTHON_DIR}"
   LIBRARY_DESTINATION lib
@@ -85,7 +93,8 @@ vtk_module_wrap_python(
   TARGET             PartialPreIntegration::Python)
 file(WRITE "${CMAKE_BINARY_DIR}/${PPI_PYTHON_DIR}/partialpreintegration/__init__.py"
   "\"\"\"Partial pre-integration volume rendering for tetrahedral grids.\"\"\"\n"
-  "from .vtkPartialPreIntegration import *  # noqa: F401,F403\n")
+  "from .vtkPartialPreIntegration import *  # noqa: F401,F403\n"
+  "from .vtkPartialPreIntegrationHeadless import *  # noqa: F401,F403\n")
 install(FILES "${CMAKE_BINARY_DIR}/${PPI_PYTHON_DIR}/partialpreintegration/__init__.py"
   DESTINATION "${PPI_PYTHON_DIR}/partialpreintegration")
 

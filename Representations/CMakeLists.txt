@@ -13,7 +13,6 @@ endforeach ()
 
 vtk_module_add_module(PartialPreIntegration::vtkPartialPreIntegration
   CLASSES
-    vtkPartialPreIntegrationHeadlessWindow
     vtkPartialPreIntegrationMapper
     vtkPartialPreIntegrationReference
   SOURCES
@@ -22,7 +21,5 @@ vtk_module_add_module(PartialPreIntegration::vtkPartialPreIntegration
   PRIVATE_HEADERS
     ppiVTKTransferFunction.h)
 vtk_module_link(PartialPreIntegration::vtkPartialPreIntegration PRIVATE PPICore)
-# The headless window loads libEGL and libOSMesa at run time.
-vtk_module_link(PartialPreIntegration::vtkPartialPreIntegration PRIVATE ${CMAKE_DL_LIBS})
 vtk_module_include(PartialPreIntegration::vtkPartialPreIntegration
   PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")

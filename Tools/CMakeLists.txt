@@ -7,6 +7,7 @@ add_executable(ppi-render
 ppi_link_gl_redirect(ppi-render) # first: lets --context osmesa work
 target_link_libraries(ppi-render PRIVATE
   PartialPreIntegration::vtkPartialPreIntegration
+  PartialPreIntegration::vtkPartialPreIntegrationHeadless
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::IOGeometry
   VTK::IOImage VTK::IOLegacy VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2 VTK::jsoncpp VTK::vtksys ${CMAKE_DL_LIBS})

@@ -30,6 +30,7 @@ add_executable(PPIRenderTests ${ppi_render_sources})
 ppi_link_gl_redirect(PPIRenderTests) # first: lets PPI_CONTEXT=osmesa work
 target_link_libraries(PPIRenderTests PRIVATE
   PartialPreIntegration::vtkPartialPreIntegration
+  PartialPreIntegration::vtkPartialPreIntegrationHeadless
   VTK::FiltersGeneral VTK::ImagingCore VTK::ImagingSources VTK::IOImage VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::RenderingUI VTK::glew
   OpenGL::OpenGL)

@@ -40,10 +40,10 @@
 #define vtkPartialPreIntegrationHeadlessWindow_h
 
 #include "vtkGenericOpenGLRenderWindow.h"
-#include "vtkPartialPreIntegrationModule.h" // for export macro
-#include "vtkWrappingHints.h"                // for VTK_NEWINSTANCE
+#include "vtkPartialPreIntegrationHeadlessModule.h" // for export macro
+#include "vtkWrappingHints.h"                        // for VTK_NEWINSTANCE
 
-class VTKPARTIALPREINTEGRATION_EXPORT vtkPartialPreIntegrationHeadlessWindow
+class VTKPARTIALPREINTEGRATIONHEADLESS_EXPORT vtkPartialPreIntegrationHeadlessWindow
   : public vtkGenericOpenGLRenderWindow
 {
 public:

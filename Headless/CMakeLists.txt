@@ -1,0 +1,8 @@
+# The headless render window: an EGL or OSMesa context for VTK without an X
+# server. Its own module, so that the mapper and the ParaView plugin never link
+# window code; ppi-render and the tests use it. libEGL and libOSMesa are loaded
+# at run time (dlopen), never linked.
+vtk_module_add_module(PartialPreIntegration::vtkPartialPreIntegrationHeadless
+  CLASSES
+    vtkPartialPreIntegrationHeadlessWindow)
+vtk_module_link(PartialPreIntegration::vtkPartialPreIntegrationHeadless PRIVATE ${CMAKE_DL_LIBS})
