@@ -20,6 +20,8 @@
  *   window checks and reports when it is not.
  * - AUTO (default): EGL, then OSMesa. A wrong setting (PPI_EGL_PLATFORM, a
  *   device index that does not exist) is an error, not a reason to fall back.
+ * The contexts come from ppiEGLContext and ppiOSMesaContext (this module's
+ * private classes: library loading, device search, context creation).
  *
  * GLEW built for GLX returns GLEW_ERROR_NO_GLX_DISPLAY from glewInit once it
  * has loaded every GL entry point and finds no X display; the window accepts

@@ -17,8 +17,8 @@
  * first into the executable (CMake: link PartialPreIntegration::GLRedirect
  * before anything else) or LD_PRELOAD it. ppiGLRedirectIsActive() tells.
  *
- * The headless window (vtkPartialPreIntegrationHeadlessWindow) finds these
- * functions with dlsym at run time; nothing links to them.
+ * The headless window's OSMesa context (ppiOSMesaContext, Headless/) finds
+ * these functions with dlsym at run time; nothing links to them.
  */
 #ifndef ppiGLRedirect_h
 #define ppiGLRedirect_h
