@@ -8,6 +8,7 @@ import sys
 import numpy as np
 
 import ppi_scenes as S
+from ppi_check import Checks
 
 size = 101
 mid = size // 2
@@ -17,17 +18,13 @@ sc.window.Render()
 img = sc.float_image()
 exact = sc.exact()
 d = np.abs(img - exact).max(axis=2)
-failures = 0
+checks = Checks()
 for name, a in (("GPU", img), ("exact reference", exact)):
     line = max(np.abs(a[:, mid] - 0.5 * (a[:, mid - 1] + a[:, mid + 1])).max(),
                np.abs(a[mid, :] - 0.5 * (a[mid - 1, :] + a[mid + 1, :])).max())
     other = max(np.abs(a[:, mid + k] - 0.5 * (a[:, mid + k - 1] + a[:, mid + k + 1])).max() for k in (5, 11, 17))
-    ok = line <= 2 * other + 1e-3
-    failures += not ok
-    print("%s %s: middle row/column deviates %.4f from its neighbours, other columns %.4f" % (
-        "ok  " if ok else "FAIL", name, line, other))
-ok = d[mid, :].max() <= 1 / 255.0 and d[:, mid].max() <= 1 / 255.0
-failures += not ok
-print("%s GPU vs exact on the middle row/column: %.5f (elsewhere %.5f)" % ("ok  " if ok else "FAIL", max(d[mid, :].max(), d[:, mid].max()), d.max()))
-print("%d passed, %d failed" % (3 - failures, failures))
-sys.exit(1 if failures else 0)
+    checks.check(line <= 2 * other + 1e-3,
+                 "%s: middle row/column deviates %.4f from its neighbours, other columns %.4f" % (name, line, other))
+checks.check(d[mid, :].max() <= 1 / 255.0 and d[:, mid].max() <= 1 / 255.0,
+             "GPU vs exact on the middle row/column: %.5f (elsewhere %.5f)" % (max(d[mid, :].max(), d[:, mid].max()), d.max()))
+sys.exit(checks.finish())

@@ -1,18 +1,21 @@
-"""Issue 6: 200 random small meshes, transfer functions, cameras (some inside the
-mesh, some parallel), modes and conventions. Each render must report no error
+"""Random scenes: COUNT random small Delaunay meshes with random transfer
+functions, cameras (some inside the mesh, some parallel), integration modes
+and attenuation conventions, one check per scene. Each render must report no error
 (the mapper reports any OpenGL error), give no NaN/Inf pixel, and agree with
 the exact reference within 1/255 (the bound for Delaunay meshes, which the
 power-distance sort orders exactly) on every pixel both cover. Pixels that
 only one covers are sub-pixel silhouette ties (rasterisation in float against
 exact intersection in double); with infinite attenuation they are not small,
 so they are counted instead: at most 1% of the covered pixels, 2 at least.
-Usage: TestFuzz.py [COUNT] [SEED] [CASE] [SORT MODE, default 2 = topological]"""
+Usage: TestFuzz.py [COUNT] [SEED] [CASE] [SORT MODE, default 2 = topological]
+(CASE: rerun that case alone and print its worst pixels and each sort mode's error)"""
 import sys
 
 import numpy as np
 import vtk
 
 import ppi_scenes as S
+from ppi_check import Checks
 
 count = int(sys.argv[1]) if len(sys.argv) > 1 else 200
 seed = int(sys.argv[2]) if len(sys.argv) > 2 else 2026
@@ -32,7 +35,8 @@ volume = vtk.vtkVolume()
 volume.SetMapper(mapper)
 renderer.AddVolume(volume)
 reference = S.vtkPartialPreIntegrationReference()
-worst, failures = 0.0, 0
+checks = Checks()
+worst = 0.0
 for k in range(count) if only is None else [only]:
     rng = np.random.default_rng(seed * 1000 + k)
     grid = S.random_mesh(n_points=int(rng.integers(6, 40)), seed=int(rng.integers(1 << 30)),
@@ -97,11 +101,8 @@ for k in range(count) if only is None else [only]:
             mapper.GetLastImage(window, arr)
             print("  sort mode %d error %.4g" % (other, float(np.abs(S.vtk_to_numpy(arr).reshape(H, W, 4) - exact).max())))
         mapper.SetDepthSortMode(sort_mode)
-    if bad:
-        failures += 1
-        print("FAIL case %d: %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (
-            k, grid.GetNumberOfCells(), mode, conv, "parallel" if cam.GetParallelProjection() else "perspective",
-            ", camera inside" if inside else "", err, ties, len(errors) - before, finite))
+    checks.check(not bad, "case %d: %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (
+        k, grid.GetNumberOfCells(), mode, conv, "parallel" if cam.GetParallelProjection() else "perspective",
+        ", camera inside" if inside else "", err, ties, len(errors) - before, finite))
 print("%d random scenes: worst error %.3g (bound %.3g)" % (count, worst, 1 / 255.0))
-print("%d passed, %d failed" % (count - failures, failures))
-sys.exit(1 if failures else 0)
+sys.exit(checks.finish())

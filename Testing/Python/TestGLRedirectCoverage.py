@@ -9,6 +9,8 @@ import re
 import subprocess
 import sys
 
+from ppi_check import Checks
+
 
 def loaded_objects(binary):
     out = subprocess.run(["ldd", binary], capture_output=True, text=True, check=True).stdout
@@ -44,11 +46,13 @@ def main():
         called |= names
         for n in names - forwarded:
             missing.setdefault(n, set()).add(obj)
-    print("%d GL functions called directly, %d forwarded by the redirect"
-          % (len(called), len(forwarded)))
+    checks = Checks()
+    checks.check(called, "%d GL functions called directly by %d objects" % (len(called), len(objects)))
     for name, objs in sorted(missing.items()):
         print("NOT FORWARDED: %s (called by %s)" % (name, ", ".join(sorted(objs))))
-    return 1 if missing or not called else 0
+    checks.check(not missing, "%d of them not forwarded by the redirect (%d forwarded)"
+                 % (len(missing), len(forwarded)))
+    return checks.finish()
 
 
 if __name__ == "__main__":

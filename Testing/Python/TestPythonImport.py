@@ -1,15 +1,24 @@
-"""The documented import works and the class behaves like a VTK volume mapper."""
+"""The documented import works and the class behaves like a VTK volume mapper:
+it is a vtkOpenGLProjectedTetrahedraMapper, its integration mode and Psi
+table size have their documented defaults and setters, and a Psi table size
+it refuses (1) leaves the setting as it was."""
+import sys
+
 import vtk
 from partialpreintegration import vtkPartialPreIntegrationMapper
 
+from ppi_check import Checks
+
+checks = Checks()
+check = checks.check
 m = vtkPartialPreIntegrationMapper()
-assert isinstance(m, vtk.vtkOpenGLProjectedTetrahedraMapper)
-assert m.GetIntegrationMode() == m.PARTIAL_PRE_INTEGRATION
+check(isinstance(m, vtk.vtkOpenGLProjectedTetrahedraMapper), "a vtkOpenGLProjectedTetrahedraMapper")
+check(m.GetIntegrationMode() == m.PARTIAL_PRE_INTEGRATION, "default integration mode: partial pre-integration")
 m.SetIntegrationModeToAverage()
-assert m.GetIntegrationMode() == m.AVERAGE
-assert m.GetPsiTableSize() == 512
+check(m.GetIntegrationMode() == m.AVERAGE, "SetIntegrationModeToAverage()")
+check(m.GetPsiTableSize() == 512, "default Psi table size 512")
 m.SetPsiTableSize(1)  # refused with an error, value kept
-assert m.GetPsiTableSize() == 512
+check(m.GetPsiTableSize() == 512, "Psi table size 1 refused, 512 kept")
 m.SetPsiTableSize(1024)
-assert m.GetPsiTableSize() == 1024
-print("import and settings OK")
+check(m.GetPsiTableSize() == 1024, "Psi table size 1024 set")
+sys.exit(checks.finish())
