@@ -66,6 +66,10 @@ add_test(NAME TestPPIRenderErrors COMMAND "${Python3_EXECUTABLE}" "${ppi_render_
   $<TARGET_FILE:ppi-render> "${ppi_render_out}/errors" "${PPI_DATA_DIR}")
 set_tests_properties(TestPPIRenderErrors PROPERTIES ENVIRONMENT "${ppi_python_env}"
   LABELS "headless;ppi-render")
+add_test(NAME TestPPIRenderHelp COMMAND "${Python3_EXECUTABLE}" "${ppi_render_test}" help
+  $<TARGET_FILE:ppi-render> "${ppi_render_out}/help")
+set_tests_properties(TestPPIRenderHelp PROPERTIES ENVIRONMENT "${ppi_python_env}"
+  LABELS "headless;ppi-render")
 
 # libppiGLRedirect must forward every GL function the binaries call directly.
 add_test(NAME TestGLRedirectCoverage COMMAND "${Python3_EXECUTABLE}"

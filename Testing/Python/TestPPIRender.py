@@ -9,6 +9,9 @@
   TestPPIRender.py errors PPI_RENDER OUTDIR DATA_DIR
       Bad command lines and unreadable files: exit status 2 (command line) or 1
       (input, context), exactly one stderr line 'ppi-render: error: ...', no image.
+  TestPPIRender.py help PPI_RENDER OUTDIR
+      --help exits with 0, prints nothing on stderr and names every option, the
+      transfer-function file's keys and PPI_CONTEXT.
 """
 import os
 import subprocess
@@ -17,6 +20,8 @@ import sys
 import numpy as np
 import vtk
 from vtkmodules.util.numpy_support import vtk_to_numpy
+
+from ppi_check import Checks
 
 HEADLESS_ENV = {k: v for k, v in os.environ.items()
                 if k not in ("DISPLAY", "WAYLAND_DISPLAY", "XAUTHORITY")}
@@ -48,7 +53,8 @@ def size_of(args):
 
 
 def image_test(ppi_render, outdir, name, contexts, args):
-    failures = []
+    checks = Checks()
+    check = checks.check
     floats, pngs = {}, {}
     for context in contexts.split(","):
         png = os.path.join(outdir, "%s-%s.png" % (name, context))
@@ -60,14 +66,12 @@ def image_test(ppi_render, outdir, name, contexts, args):
         rc, out, err = run([ppi_render] + args + ["--context", context, "-o", png, "--float", npy],
                            keep_display=context == "glx")
         print("--- %s: exit %d\n%s%s" % (context, rc, out, err), end="")
-        if rc != 0:
-            failures.append("%s: exit status %d" % (context, rc))
+        if not check(rc == 0, "%s: exit status %d" % (context, rc)):
             continue
-        if "context: " not in out or "first frame: " not in out:
-            failures.append("%s: no context or frame-time line" % context)
+        check("context: " in out and "first frame: " in out,
+              "%s: context and frame-time lines printed" % context)
         image = read_png(png)
-        if image is None:
-            failures.append("%s: no PNG written" % context)
+        if not check(image is not None, "%s: PNG written" % context):
             continue
         h, w = image.shape[:2]
         covered = float((image[..., :3].max(axis=2) > 8).mean())
@@ -75,26 +79,21 @@ def image_test(ppi_render, outdir, name, contexts, args):
         brightest = int(image[..., :3].max())
         print("%s: %dx%d, covered %.3f, saturated %.4f, brightest %d"
               % (context, w, h, covered, saturated, brightest))
-        if (w, h) != size_of(args):
-            failures.append("%s: image is %dx%d, not %dx%d" % ((context, w, h) + size_of(args)))
-        if not 0.05 <= covered <= 0.9:
-            failures.append("%s: %.3f of the pixels covered (want 0.05..0.9)" % (context, covered))
-        if saturated > 0.02 or brightest < 64:
-            failures.append("%s: not a plausible volume image (saturated %.3f, brightest %d)"
-                            % (context, saturated, brightest))
+        check((w, h) == size_of(args), "%s: image is %dx%d (want %dx%d)" % ((context, w, h) + size_of(args)))
+        check(0.05 <= covered <= 0.9, "%s: %.3f of the pixels covered (want 0.05..0.9)" % (context, covered))
+        check(not (saturated > 0.02 or brightest < 64),
+              "%s: a plausible volume image (saturated %.3f, want <= 0.02; brightest %d, want >= 64)"
+              % (context, saturated, brightest))
         pngs[context] = image.astype(int)
         floats[context] = np.load(npy)
     names = sorted(floats)
     for other in names[1:]:
         df = float(np.abs(floats[other] - floats[names[0]]).max())
         dp = int(np.abs(pngs[other] - pngs[names[0]]).max())
-        print("%s vs %s: float image max |difference| %.3g, PNG max difference %d"
+        check(not (df > 1e-5 or dp > 1),
+              "%s vs %s: float image max |difference| %.3g (want <= 1e-5), PNG max difference %d (want <= 1)"
               % (other, names[0], df, dp))
-        if df > 1e-5 or dp > 1:
-            failures.append("%s and %s differ (float %.3g, PNG %d)" % (other, names[0], df, dp))
-    for f in failures:
-        print("FAILED: " + f)
-    return 1 if failures else 0
+    return checks.finish()
 
 
 def error_test(ppi_render, outdir, data):
@@ -147,7 +146,7 @@ def error_test(ppi_render, outdir, data):
         ([spx, "-o", os.path.join(outdir, "no", "such", "dir.png"), "--frames", "0"], 1,
          "cannot write"),
     ]
-    failures = 0
+    checks = Checks()
     for args, status, phrase in cases:
         if os.path.exists(png):
             os.remove(png)
@@ -155,9 +154,12 @@ def error_test(ppi_render, outdir, data):
         lines = err.splitlines()
         ok = (rc == status and len(lines) == 1 and lines[0].startswith("ppi-render: error: ")
               and phrase in lines[0] and not os.path.exists(png))
-        print("%s exit %d (want %d): %s" % ("ok  " if ok else "FAIL", rc, status,
-                                            err.strip() or "(no message)"))
-        failures += not ok
+        checks.check(ok, "exit %d (want %d): %s" % (rc, status, err.strip() or "(no message)"))
+    return checks.finish()
+
+
+def help_test(ppi_render):
+    checks = Checks()
     rc, out, err = run([ppi_render, "--help"])
     flags = ["-o", "--float", "--size", "--background", "--frames", "--context", "--array",
              "--association", "--component", "--tf", "--preset", "--tf-range", "--unit-distance",
@@ -165,13 +167,10 @@ def error_test(ppi_render, outdir, data):
              "--azimuth", "--elevation", "--zoom", "--mode", "--psi-table", "\"color\"",
              "\"opacity\"", "PPI_CONTEXT"]
     missing = [f for f in flags if f not in out]
-    help_ok = rc == 0 and not err and not missing
-    print("%s --help: exit %d, %d lines%s" % ("ok  " if help_ok else "FAIL", rc,
-                                              len(out.splitlines()),
-                                              ", missing " + " ".join(missing) if missing else ""))
-    failures += not help_ok
-    print("%d of %d checks failed" % (failures, len(cases) + 1))
-    return 1 if failures else 0
+    checks.check(rc == 0 and not err and not missing,
+                 "--help: exit %d, %d lines%s" % (rc, len(out.splitlines()),
+                                                  ", missing " + " ".join(missing) if missing else ""))
+    return checks.finish()
 
 
 def main():
@@ -181,6 +180,8 @@ def main():
         return image_test(ppi_render, outdir, sys.argv[4], sys.argv[5], sys.argv[6:])
     if mode == "errors":
         return error_test(ppi_render, outdir, sys.argv[4])
+    if mode == "help":
+        return help_test(ppi_render)
     print("unknown mode " + mode)
     return 2
 
