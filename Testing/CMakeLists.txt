@@ -11,17 +11,23 @@ endfunction ()
 ppi_add_python_test(TestPythonImport TestPythonImport.py)
 ppi_add_python_test(TestPythonImage TestPythonImage.py
   "${CMAKE_SOURCE_DIR}/Data/Baseline/TestPartialPreIntegrationImage.png" "${CMAKE_BINARY_DIR}/Testing/Temporary")
-ppi_add_python_test(TestExactWhereNeeded TestExactWhereNeeded.py)
+# One behaviour per test: Python/<name>.py, no arguments.
+foreach (name IN ITEMS
+    TestSplitNarrowOpacityPeak TestOpacityOneBothConventions TestConstantAttenuation
+    TestCellScalars TestSmoothColourMapKeyNodes TestUploadsOnlyWhatChanged
+    TestVisibilityOrderReused TestTimeSeriesOneMapper TestChangesPickedUp
+    TestSeveralVolumesInOneRenderer TestTranslucentSurfaceNotCut TestCameraInside
+    TestInteractiveImageSampleDistance TestImageSampleDistanceSettings
+    TestInteractiveOpaqueGeometry TestFacePlaneRays)
+  ppi_add_python_test(${name} ${name}.py)
+endforeach ()
 # make bench-quick: the facts that must always hold (never timings)
 add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/bench.py"
   --quick --no-scaling --frames 1 --out "${CMAKE_BINARY_DIR}/bench-quick")
 set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABELS "render;python;bench")
 ppi_add_python_test(TestFuzz TestFuzz.py 200)
-ppi_add_python_test(TestOpaqueGeometry TestOpaqueGeometry.py "${CMAKE_BINARY_DIR}/Testing/Temporary")
-ppi_add_python_test(TestCameraInside TestCameraInside.py)
-ppi_add_python_test(TestChangingData TestChangingData.py)
-ppi_add_python_test(TestImageSampleDistance TestImageSampleDistance.py)
-ppi_add_python_test(TestFacePlaneRays TestFacePlaneRays.py)
+ppi_add_python_test(TestOpaqueSurfacesCutVolume TestOpaqueSurfacesCutVolume.py
+  "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 # The same baseline from Python under the headless contexts, no X display
 # (Python loads VTK privately, so OSMesa needs the GL redirect preloaded).

@@ -1,9 +1,12 @@
-"""Issue 8: opaque surfaces cut ray segments at their depth. An opaque plane and
-an opaque sphere inside a volume, parallel and perspective: our float image
-must match the exact reference stopped at the same depth (within 1/255), and
-the final picture must match exact-volume-over-surfaces. VTK's projected
-tetrahedra mapper (whole-fragment depth test) is measured for the record.
-Usage: TestOpaqueGeometry.py TEMPDIR"""
+"""Opaque surfaces cut the ray segments at their depth. An opaque plane and an
+opaque sphere inside a volume, parallel and perspective projection: the
+mapper reads the opaque depth (GetLastRenderOpaqueDepth), its float image is
+within 1/255 of the exact reference stopped at the same depth, the final
+picture is within 2/255 of exact-volume-over-surfaces, and the volume uncut
+would be more than 10 times further off (so the scene tests the cut). VTK's
+projected tetrahedra mapper (whole-fragment depth test) is measured for the
+record. Writes TEMPDIR/TestOpaqueSurfacesCutVolume_<case>.png (exact over the surfaces | ours | VTK's).
+Usage: TestOpaqueSurfacesCutVolume.py TEMPDIR"""
 import os
 import sys
 
@@ -11,10 +14,11 @@ import numpy as np
 import vtk
 
 import ppi_scenes as S
+from ppi_check import Checks
 
 temp = sys.argv[1] if len(sys.argv) > 1 else "."
 W = H = 128
-failures = []
+checks = Checks()
 grid = S.random_mesh(n_points=600, seed=3)
 prop = S.simple_property(((0.0, 0.2), (1.0, 0.9)), unit_distance=0.15)
 
@@ -78,26 +82,9 @@ for kind in ("plane", "sphere"):
         sc.renderer.RemoveActor(actor)
         sc.window.Render()
         uncut = S.errors(sc.float_image(), exact)
-        ok = used and e["max"] <= 1 / 255.0 and ef["max"] <= 2 / 255.0 and uncut["max"] > 10 * e["max"]
-        print("%s %-22s volume max %.5f, picture max %.4f (VTK PT %.4f), uncut volume would err %.4f" % (
-            "ok  " if ok else "FAIL", name, e["max"], ef["max"], ept["max"], uncut["max"]))
+        checks.check(used and e["max"] <= 1 / 255.0 and ef["max"] <= 2 / 255.0 and uncut["max"] > 10 * e["max"],
+                     "%-22s volume max %.5f, picture max %.4f (VTK PT %.4f), uncut volume would err %.4f" % (
+                         name, e["max"], ef["max"], ept["max"], uncut["max"]))
         S.write_png(np.concatenate([composite, final / 255.0, pt_rgb / 255.0], axis=1),
-                    os.path.join(temp, "TestOpaqueGeometry_%s.png" % name))
-        if not ok:
-            failures.append(name)
-
-# translucent geometry with a volume: documented behaviour, no crash, finite image
-sc = S.Scene(grid, prop, S.vtkPartialPreIntegrationMapper(), size=(W, H))
-actor = surface("sphere")
-actor.GetProperty().SetOpacity(0.5)
-sc.renderer.AddActor(actor)
-sc.default_view()
-sc.window.Render()
-img = sc.float_image()
-rgb, _ = sc.rgb()
-ok = bool(np.isfinite(img).all()) and not sc.mapper.GetLastRenderOpaqueDepth() and rgb.max() > 0
-print("%s translucent sphere: rendered, not cut (translucent surfaces do not write depth for us)" % ("ok  " if ok else "FAIL"))
-if not ok:
-    failures.append("translucent")
-print("%d passed, %d failed" % (5 - len(failures), len(failures)))
-sys.exit(1 if failures else 0)
+                    os.path.join(temp, "TestOpaqueSurfacesCutVolume_%s.png" % name))
+sys.exit(checks.finish())

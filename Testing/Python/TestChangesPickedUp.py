@@ -1,25 +1,20 @@
-"""Issue 8: data that changes between renders, and more than one volume.
-A 10-step time series through one mapper must equal each step rendered by a
-fresh mapper; each kind of change (point scalars, points, cells, active array,
-transfer functions, unit distance) is picked up, and nothing else is rebuilt.
-Two of our volumes in one renderer, and ours beside an image volume
-(vtkGPUVolumeRayCastMapper), render without error."""
+"""Each kind of change to the data or the transfer function between renders is
+picked up (the image equals a fresh mapper's) and only what changed is
+rebuilt (the mapper's upload and build counters): moved points re-upload the
+geometry; removed cells and a switched active array are picked up; a colour
+map edit and a unit distance change re-upload only the transfer function; a
+camera move rebuilds nothing. The mapper reports no error."""
 import sys
 
 import numpy as np
 import vtk
 
 import ppi_scenes as S
+from ppi_check import Checks
 
 W = H = 64
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
+checks = Checks()
+check = checks.check
 
 base = S.random_mesh(n_points=300, seed=5)
 prop = S.simple_property(((0.0, 0.1), (1.0, 0.7)), unit_distance=0.3)
@@ -37,25 +32,13 @@ def fresh_image(grid, prop, camera):
     return f.float_image()
 
 
-# 1. a time series: the point scalars change every step
 grid = vtk.vtkUnstructuredGrid()
 grid.DeepCopy(base)
 mapper.SetInputData(grid)
-s0 = S.vtk_to_numpy(base.GetPointData().GetScalars()).copy()
-worst = 0.0
-for step in range(10):
-    arr = grid.GetPointData().GetScalars()
-    for i, v in enumerate(np.clip(s0 + 0.3 * np.sin(step + 3 * s0), 0, 1)):
-        arr.SetValue(i, float(v))
-    arr.Modified()
-    sc.window.Render()
-    worst = max(worst, float(np.abs(sc.float_image() - fresh_image(grid, prop, sc.camera)).max()))
-check(worst == 0.0, "10-step series through one mapper equals fresh mappers (max difference %g)" % worst)
+sc.window.Render()
 
 counts = lambda: (mapper.GetGeometryUploadCount(), mapper.GetScalarUploadCount(),
                   mapper.GetTransferFunctionUploadCount(), mapper.GetShaderBuildCount())
-# 2. each kind of change is picked up
-changes = {}
 c0 = counts()
 pts = grid.GetPoints()
 for i in range(pts.GetNumberOfPoints()):
@@ -97,35 +80,5 @@ check(c4[2] == c3[2] + 1 and c4[:2] == c3[:2] and np.array_equal(sc.float_image(
 sc.camera.Azimuth(15)
 sc.window.Render()
 check(counts() == c4, "camera moved: nothing rebuilt %s -> %s" % (c4, counts()))
-
-# 3. more than one volume
-two = S.Scene(base, prop, S.vtkPartialPreIntegrationMapper(), size=(W, H))
-second = vtk.vtkVolume()
-m2 = S.vtkPartialPreIntegrationMapper()
-shifted = vtk.vtkUnstructuredGrid()
-shifted.DeepCopy(base)
-second.SetMapper(m2)
-m2.SetInputData(shifted)
-second.SetProperty(prop)
-second.SetPosition(1.2, 0, 0)
-two.renderer.AddVolume(second)
-two.default_view()
-two.window.Render()
-rgb, _ = two.rgb()
-check(np.isfinite(two.float_image()).all() and rgb.max() > 0 and not errors, "two of our volumes in one renderer")
-wave = vtk.vtkRTAnalyticSource()
-wave.SetWholeExtent(-8, 8, -8, 8, -8, 8)
-img_mapper = vtk.vtkGPUVolumeRayCastMapper()
-img_mapper.SetInputConnection(wave.GetOutputPort())
-img_volume = vtk.vtkVolume()
-img_volume.SetMapper(img_mapper)
-img_volume.SetProperty(S.wavelet_property(4.0))
-img_volume.SetScale(0.05)
-img_volume.SetPosition(-1.0, 0.5, 0.5)
-two.renderer.AddVolume(img_volume)
-two.renderer.ResetCamera()
-two.window.Render()
-rgb2, _ = two.rgb()
-check(rgb2.max() > 0 and not errors, "ours beside an image volume (vtkGPUVolumeRayCastMapper)")
-print("%d passed, %d failed" % (11 - len(failures), len(failures)))
-sys.exit(1 if failures else 0)
+check(not errors, "no error reported (%d)" % len(errors))
+sys.exit(checks.finish())
