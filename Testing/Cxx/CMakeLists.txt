@@ -37,10 +37,27 @@ target_compile_options(PPIRenderTests PRIVATE ${ppi_warnings})
 vtk_module_autoinit(TARGETS PPIRenderTests MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingUI)
 set(ppi_baseline_dir "${CMAKE_SOURCE_DIR}/Data/Baseline")
+# The ctests: one per test function, but TestBadInput runs one case per ctest,
+# TestBadInput.<Case> (the names of its Cases table), the case its first argument.
+set(ppi_bad_input_cases
+  EmptyGrid NoScalars MissingNamedArray NonFiniteScalars DegenerateCells Hexahedra
+  LargeOffsetTinyCells ZeroUnitDistance EmptyOpacityFunction OneNodeTransferFunctions
+  WindowResize TwoWindows ReleaseGraphicsResources)
+set(ppi_render_test_names "")
 foreach (test IN LISTS ppi_render_tests)
   get_filename_component(name "${test}" NAME_WE)
+  if (name STREQUAL "TestBadInput")
+    list(TRANSFORM ppi_bad_input_cases PREPEND "${name}." OUTPUT_VARIABLE cases)
+    list(APPEND ppi_render_test_names ${cases})
+  else ()
+    list(APPEND ppi_render_test_names ${name})
+  endif ()
+endforeach ()
+foreach (name IN LISTS ppi_render_test_names)
+  string(REPLACE "." ";" args "${name}") # TestBadInput.Case -> TestBadInput Case
+  list(GET args 0 function)
   add_test(NAME ${name}
-    COMMAND PPIRenderTests ${name} -B "${ppi_baseline_dir}" -V "${ppi_baseline_dir}/${name}.png"
+    COMMAND PPIRenderTests ${args} -B "${ppi_baseline_dir}" -V "${ppi_baseline_dir}/${function}.png"
       -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
   set_tests_properties(${name} PROPERTIES LABELS "render")
 endforeach ()
@@ -53,11 +70,12 @@ if (NOT PPI_ENV_EXECUTABLE)
   set(PPI_ENV_EXECUTABLE env)
 endif ()
 foreach (context IN ITEMS egl osmesa)
-  foreach (test IN LISTS ppi_render_tests)
-    get_filename_component(name "${test}" NAME_WE)
+  foreach (name IN LISTS ppi_render_test_names)
+    string(REPLACE "." ";" args "${name}")
+    list(GET args 0 function)
     add_test(NAME ${name}-${context}
       COMMAND "${PPI_ENV_EXECUTABLE}" -u DISPLAY -u WAYLAND_DISPLAY -u XAUTHORITY PPI_CONTEXT=${context}
-        $<TARGET_FILE:PPIRenderTests> ${name} -B "${ppi_baseline_dir}" -V "${ppi_baseline_dir}/${name}.png"
+        $<TARGET_FILE:PPIRenderTests> ${args} -B "${ppi_baseline_dir}" -V "${ppi_baseline_dir}/${function}.png"
         -T "${CMAKE_BINARY_DIR}/Testing/Temporary/${context}")
     set_tests_properties(${name}-${context} PROPERTIES LABELS "render;headless;${context}")
   endforeach ()

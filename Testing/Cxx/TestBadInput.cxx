@@ -4,6 +4,10 @@
 // other than tetrahedra, coordinates offset by 1e6 with 1e-6 cells, unit
 // distance <= 0, empty and one-node transfer functions, a window resize, two
 // windows, and ReleaseGraphicsResources followed by rendering again.
+//
+// PPIRenderTests TestBadInput CASE runs one case (one ctest each,
+// TestBadInput.CASE: Testing/Cxx/CMakeLists.txt lists the names of Cases
+// below); with no case, or -A, every case runs.
 #include "ppiTestScenes.h"
 
 #include "vtkCallbackCommand.h"
@@ -15,6 +19,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <string>
 
@@ -136,167 +141,255 @@ vtkSmartPointer<vtkUnstructuredGrid> Cube(double offset = 0, double scale = 1)
   g->GetPointData()->SetScalars(t);
   return g;
 }
+
+const double tol = 1.0 / 255.0;
+
+void EmptyGrid()
+{
+  bool finite, glOk;
+  Rig rig;
+  vtkNew<vtkUnstructuredGrid> empty;
+  messages = 0;
+  const double e = RenderAndCompare(rig, empty, Property(), finite, glOk, false);
+  Expect(e < 0 && glOk && messages == 0, "empty grid: nothing drawn, no message, no GL error");
 }
 
-int TestBadInput(int, char*[])
+void NoScalars()
 {
-  const double tol = 1.0 / 255.0;
   bool finite, glOk;
+  Rig rig;
+  auto g = Cube();
+  g->GetPointData()->SetScalars(nullptr);
+  g->GetPointData()->RemoveArray("t");
+  messages = 0;
+  RenderAndCompare(rig, g, Property(), finite, glOk, false);
+  Expect(messages == 1 && glOk, "no scalars: one clear error, no GL error");
+}
+
+void MissingNamedArray()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto h = Cube();
+  rig.Mapper->SetScalarModeToUsePointFieldData();
+  rig.Mapper->SelectScalarArray("missing");
+  messages = 0;
+  RenderAndCompare(rig, h, Property(), finite, glOk, false);
+  Expect(messages == 1 && glOk, "missing named array: one clear error");
+}
+
+void NonFiniteScalars()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto g = Cube();
+  vtkDataArray* s = g->GetPointData()->GetScalars();
+  s->SetTuple1(10, std::nan(""));
+  s->SetTuple1(20, HUGE_VAL);
+  s->SetTuple1(30, -HUGE_VAL);
+  messages = 0;
+  const double e = RenderAndCompare(rig, g, Property(), finite, glOk);
+  Expect(finite && glOk && e <= tol && messages == 1,
+    "NaN and +-Inf scalars: a warning, their cells skipped, finite image, error " + std::to_string(e));
+}
+
+void DegenerateCells()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto g = Cube();
+  // a degenerate cell (repeated point) and an inverted one (two ids swapped)
+  vtkIdType deg[4] = { 0, 1, 1, 2 };
+  g->InsertNextCell(VTK_TETRA, 4, deg);
+  vtkIdType npts;
+  const vtkIdType* ids;
+  g->GetCellPoints(5, npts, ids);
+  vtkIdType inv[4] = { ids[1], ids[0], ids[2], ids[3] };
+  g->InsertNextCell(VTK_TETRA, 4, inv);
+  // a duplicate point, used by a copy of cell 7
+  const vtkIdType dup = g->GetPoints()->InsertNextPoint(g->GetPoint(3));
+  g->GetPointData()->GetScalars()->InsertNextTuple1(g->GetPointData()->GetScalars()->GetTuple1(3));
+  g->GetCellPoints(7, npts, ids);
+  vtkIdType cp[4] = { ids[0] == 3 ? dup : ids[0], ids[1], ids[2], ids[3] };
+  g->InsertNextCell(VTK_TETRA, 4, cp);
+  const double e = RenderAndCompare(rig, g, Property(), finite, glOk);
+  Expect(finite && glOk && e <= tol,
+    "degenerate, inverted and duplicate-point cells: error " + std::to_string(e));
+}
+
+void Hexahedra()
+{
+  bool finite, glOk;
+  Rig rig;
+  vtkNew<vtkRTAnalyticSource> src;
+  src->SetWholeExtent(0, 3, 0, 3, 0, 3);
+  src->Update();
+  vtkNew<vtkUnstructuredGrid> hexes; // hexahedra and one wedge
+  vtkNew<vtkPoints> pts;
+  vtkImageData* img = src->GetOutput();
+  for (vtkIdType i = 0; i < img->GetNumberOfPoints(); ++i)
   {
-    Rig rig;
-    vtkNew<vtkUnstructuredGrid> empty;
-    messages = 0;
-    const double e = RenderAndCompare(rig, empty, Property(), finite, glOk, false);
-    Expect(e < 0 && glOk && messages == 0, "empty grid: nothing drawn, no message, no GL error");
+    pts->InsertNextPoint(img->GetPoint(i));
   }
+  hexes->SetPoints(pts);
+  hexes->GetPointData()->SetScalars(img->GetPointData()->GetScalars());
+  for (vtkIdType c = 0; c < img->GetNumberOfCells(); ++c)
   {
-    Rig rig;
-    auto g = Cube();
-    g->GetPointData()->SetScalars(nullptr);
-    g->GetPointData()->RemoveArray("t");
-    messages = 0;
-    RenderAndCompare(rig, g, Property(), finite, glOk, false);
-    Expect(messages == 1 && glOk, "no scalars: one clear error, no GL error");
-    auto h = Cube();
-    rig.Mapper->SetScalarModeToUsePointFieldData();
-    rig.Mapper->SelectScalarArray("missing");
-    messages = 0;
-    RenderAndCompare(rig, h, Property(), finite, glOk, false);
-    Expect(messages == 1 && glOk, "missing named array: one clear error");
+    vtkCell* cell = img->GetCell(c);
+    const vtkIdType* p = cell->GetPointIds()->GetPointer(0);
+    const vtkIdType hex[8] = { p[0], p[1], p[3], p[2], p[4], p[5], p[7], p[6] };
+    hexes->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
   }
+  auto prop = Property(8.0);
+  prop->GetRGBTransferFunction()->AddRGBPoint(60, 1, 0, 0);
+  prop->GetRGBTransferFunction()->AddRGBPoint(260, 0, 0, 1);
+  prop->GetScalarOpacity()->AddPoint(60, 0.1);
+  prop->GetScalarOpacity()->AddPoint(260, 0.9);
+  messages = 0;
+  const double e = RenderAndCompare(rig, hexes, prop, finite, glOk);
+  Expect(finite && glOk && e <= tol && messages == 1,
+    "hexahedra given straight to the mapper: tetrahedralized with a warning, error " +
+      std::to_string(e));
+}
+
+void LargeOffsetTinyCells()
+{
+  bool finite, glOk;
+  Rig rig;
+  const double e = RenderAndCompare(rig, Cube(1e6, 1e-6 * 0.25), Property(1e-6), finite, glOk);
+  Expect(finite && glOk && e <= tol,
+    "coordinates offset by 1e6, cells of 1e-6: error " + std::to_string(e));
+}
+
+void ZeroUnitDistance()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto p = Property(0.5);
+  p->SetScalarOpacityUnitDistance(0.0);
+  messages = 0;
+  const double e = RenderAndCompare(rig, Cube(), p, finite, glOk, false);
+  Expect(messages == 1 && glOk && e < 0 + 1,
+    "unit distance 0: one clear error (" + std::string(e < 0 ? "no image" : "image kept") + ")");
+}
+
+void EmptyOpacityFunction()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto p = Property();
+  p->GetScalarOpacity()->RemoveAllPoints();
+  messages = 0;
+  RenderAndCompare(rig, Cube(), p, finite, glOk, false);
+  Expect(messages == 0 && glOk, "empty opacity function: transparent, no message");
+}
+
+void OneNodeTransferFunctions()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto q = Property();
+  q->GetScalarOpacity()->RemoveAllPoints();
+  q->GetScalarOpacity()->AddPoint(0.5, 0.4);
+  q->GetRGBTransferFunction()->RemoveAllPoints();
+  q->GetRGBTransferFunction()->AddRGBPoint(0.5, 0.2, 0.8, 0.2);
+  const double e = RenderAndCompare(rig, Cube(), q, finite, glOk);
+  Expect(finite && glOk && e <= tol, "one-node transfer functions: error " + std::to_string(e));
+}
+
+void WindowResize()
+{
+  bool finite, glOk;
+  Rig rig(64);
+  auto g = Cube();
+  auto p = Property();
+  RenderAndCompare(rig, g, p, finite, glOk);
+  rig.Window->SetSize(96, 80);
+  const double e = RenderAndCompare(rig, g, p, finite, glOk);
+  int size[2];
+  rig.Mapper->GetLastImageSize(size);
+  Expect(finite && glOk && e <= tol && size[0] == 96 && size[1] == 80,
+    "window resized mid-run: error " + std::to_string(e));
+}
+
+void TwoWindows()
+{
+  bool finite, glOk;
+  Rig a(64), b(72);
+  auto g = Cube();
+  auto p = Property();
+  vtkNew<vtkVolume> second;
+  second->SetMapper(a.Mapper); // one mapper, two windows
+  second->SetProperty(p);
+  b.Renderer->RemoveAllViewProps();
+  b.Renderer->AddVolume(second);
+  double e1 = RenderAndCompare(a, g, p, finite, glOk);
+  b.Renderer->ResetCamera();
+  b.Window->Render();
+  vtkNew<vtkFloatArray> img;
+  const bool got = a.Mapper->GetLastImage(b.Window, img);
+  const double e2 = RenderAndCompare(a, g, p, finite, glOk);
+  Expect(got && finite && glOk && e1 <= tol && e2 <= tol, "one mapper in two windows, alternately");
+}
+
+void ReleaseGraphicsResources()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto g = Cube();
+  auto p = Property();
+  RenderAndCompare(rig, g, p, finite, glOk);
+  rig.Mapper->ReleaseGraphicsResources(rig.Window);
+  const double e = RenderAndCompare(rig, g, p, finite, glOk);
+  Expect(finite && glOk && e <= tol,
+    "ReleaseGraphicsResources, then rendering again: error " + std::to_string(e));
+}
+
+// The cases, by the name of their ctest (TestBadInput.<Name>).
+const struct
+{
+  const char* Name;
+  void (*Run)();
+} Cases[] = {
+  { "EmptyGrid", EmptyGrid },
+  { "NoScalars", NoScalars },
+  { "MissingNamedArray", MissingNamedArray },
+  { "NonFiniteScalars", NonFiniteScalars },
+  { "DegenerateCells", DegenerateCells },
+  { "Hexahedra", Hexahedra },
+  { "LargeOffsetTinyCells", LargeOffsetTinyCells },
+  { "ZeroUnitDistance", ZeroUnitDistance },
+  { "EmptyOpacityFunction", EmptyOpacityFunction },
+  { "OneNodeTransferFunctions", OneNodeTransferFunctions },
+  { "WindowResize", WindowResize },
+  { "TwoWindows", TwoWindows },
+  { "ReleaseGraphicsResources", ReleaseGraphicsResources },
+};
+}
+
+int TestBadInput(int argc, char* argv[])
+{
+  // argv[0]: this test's name; argv[1], unless it is an option: the case
+  const char* only = argc > 1 && argv[1][0] != '-' ? argv[1] : nullptr;
+  int ran = 0;
+  for (const auto& c : Cases)
   {
-    Rig rig;
-    auto g = Cube();
-    vtkDataArray* s = g->GetPointData()->GetScalars();
-    s->SetTuple1(10, std::nan(""));
-    s->SetTuple1(20, HUGE_VAL);
-    s->SetTuple1(30, -HUGE_VAL);
-    messages = 0;
-    const double e = RenderAndCompare(rig, g, Property(), finite, glOk);
-    Expect(finite && glOk && e <= tol && messages == 1,
-      "NaN and +-Inf scalars: a warning, their cells skipped, finite image, error " + std::to_string(e));
-  }
-  {
-    Rig rig;
-    auto g = Cube();
-    // a degenerate cell (repeated point) and an inverted one (two ids swapped)
-    vtkIdType deg[4] = { 0, 1, 1, 2 };
-    g->InsertNextCell(VTK_TETRA, 4, deg);
-    vtkIdType npts;
-    const vtkIdType* ids;
-    g->GetCellPoints(5, npts, ids);
-    vtkIdType inv[4] = { ids[1], ids[0], ids[2], ids[3] };
-    g->InsertNextCell(VTK_TETRA, 4, inv);
-    // a duplicate point, used by a copy of cell 7
-    const vtkIdType dup = g->GetPoints()->InsertNextPoint(g->GetPoint(3));
-    g->GetPointData()->GetScalars()->InsertNextTuple1(g->GetPointData()->GetScalars()->GetTuple1(3));
-    g->GetCellPoints(7, npts, ids);
-    vtkIdType cp[4] = { ids[0] == 3 ? dup : ids[0], ids[1], ids[2], ids[3] };
-    g->InsertNextCell(VTK_TETRA, 4, cp);
-    const double e = RenderAndCompare(rig, g, Property(), finite, glOk);
-    Expect(finite && glOk && e <= tol,
-      "degenerate, inverted and duplicate-point cells: error " + std::to_string(e));
-  }
-  {
-    Rig rig;
-    vtkNew<vtkRTAnalyticSource> src;
-    src->SetWholeExtent(0, 3, 0, 3, 0, 3);
-    src->Update();
-    vtkNew<vtkUnstructuredGrid> hexes; // hexahedra and one wedge
-    vtkNew<vtkPoints> pts;
-    vtkImageData* img = src->GetOutput();
-    for (vtkIdType i = 0; i < img->GetNumberOfPoints(); ++i)
+    if (!only || std::strcmp(only, c.Name) == 0)
     {
-      pts->InsertNextPoint(img->GetPoint(i));
+      std::printf("--- %s\n", c.Name);
+      c.Run();
+      ++ran;
     }
-    hexes->SetPoints(pts);
-    hexes->GetPointData()->SetScalars(img->GetPointData()->GetScalars());
-    for (vtkIdType c = 0; c < img->GetNumberOfCells(); ++c)
+  }
+  if (ran == 0)
+  {
+    std::printf("FAIL no case %s; the cases:", only);
+    for (const auto& c : Cases)
     {
-      vtkCell* cell = img->GetCell(c);
-      const vtkIdType* p = cell->GetPointIds()->GetPointer(0);
-      const vtkIdType hex[8] = { p[0], p[1], p[3], p[2], p[4], p[5], p[7], p[6] };
-      hexes->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+      std::printf(" %s", c.Name);
     }
-    auto prop = Property(8.0);
-    prop->GetRGBTransferFunction()->AddRGBPoint(60, 1, 0, 0);
-    prop->GetRGBTransferFunction()->AddRGBPoint(260, 0, 0, 1);
-    prop->GetScalarOpacity()->AddPoint(60, 0.1);
-    prop->GetScalarOpacity()->AddPoint(260, 0.9);
-    messages = 0;
-    const double e = RenderAndCompare(rig, hexes, prop, finite, glOk);
-    Expect(finite && glOk && e <= tol && messages == 1,
-      "hexahedra given straight to the mapper: tetrahedralized with a warning, error " +
-        std::to_string(e));
-  }
-  {
-    Rig rig;
-    const double e = RenderAndCompare(rig, Cube(1e6, 1e-6 * 0.25), Property(1e-6), finite, glOk);
-    Expect(finite && glOk && e <= tol,
-      "coordinates offset by 1e6, cells of 1e-6: error " + std::to_string(e));
-  }
-  {
-    Rig rig;
-    auto p = Property(0.5);
-    p->SetScalarOpacityUnitDistance(0.0);
-    messages = 0;
-    const double e = RenderAndCompare(rig, Cube(), p, finite, glOk, false);
-    Expect(messages == 1 && glOk && e < 0 + 1,
-      "unit distance 0: one clear error (" + std::string(e < 0 ? "no image" : "image kept") + ")");
-  }
-  {
-    Rig rig;
-    auto p = Property();
-    p->GetScalarOpacity()->RemoveAllPoints();
-    messages = 0;
-    RenderAndCompare(rig, Cube(), p, finite, glOk, false);
-    Expect(messages == 0 && glOk, "empty opacity function: transparent, no message");
-    auto q = Property();
-    q->GetScalarOpacity()->RemoveAllPoints();
-    q->GetScalarOpacity()->AddPoint(0.5, 0.4);
-    q->GetRGBTransferFunction()->RemoveAllPoints();
-    q->GetRGBTransferFunction()->AddRGBPoint(0.5, 0.2, 0.8, 0.2);
-    const double e = RenderAndCompare(rig, Cube(), q, finite, glOk);
-    Expect(finite && glOk && e <= tol, "one-node transfer functions: error " + std::to_string(e));
-  }
-  {
-    Rig rig(64);
-    auto g = Cube();
-    auto p = Property();
-    RenderAndCompare(rig, g, p, finite, glOk);
-    rig.Window->SetSize(96, 80);
-    const double e = RenderAndCompare(rig, g, p, finite, glOk);
-    int size[2];
-    rig.Mapper->GetLastImageSize(size);
-    Expect(finite && glOk && e <= tol && size[0] == 96 && size[1] == 80,
-      "window resized mid-run: error " + std::to_string(e));
-  }
-  {
-    Rig a(64), b(72);
-    auto g = Cube();
-    auto p = Property();
-    vtkNew<vtkVolume> second;
-    second->SetMapper(a.Mapper); // one mapper, two windows
-    second->SetProperty(p);
-    b.Renderer->RemoveAllViewProps();
-    b.Renderer->AddVolume(second);
-    double e1 = RenderAndCompare(a, g, p, finite, glOk);
-    b.Renderer->ResetCamera();
-    b.Window->Render();
-    vtkNew<vtkFloatArray> img;
-    const bool got = a.Mapper->GetLastImage(b.Window, img);
-    const double e2 = RenderAndCompare(a, g, p, finite, glOk);
-    Expect(got && finite && glOk && e1 <= tol && e2 <= tol, "one mapper in two windows, alternately");
-  }
-  {
-    Rig rig;
-    auto g = Cube();
-    auto p = Property();
-    RenderAndCompare(rig, g, p, finite, glOk);
-    rig.Mapper->ReleaseGraphicsResources(rig.Window);
-    const double e = RenderAndCompare(rig, g, p, finite, glOk);
-    Expect(finite && glOk && e <= tol,
-      "ReleaseGraphicsResources, then rendering again: error " + std::to_string(e));
+    std::printf("\n");
+    return 1;
   }
   std::printf("%d failures\n", failures);
   return failures == 0 ? 0 : 1;
