@@ -32,6 +32,8 @@ endfunction ()
 
 ppi_add_paraview_test(TestParaViewImage "${PPI_PVPYTHON}" TestParaViewImage.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_baselines}/TestParaViewImage.png" "${ppi_pv_temp}")
+ppi_add_paraview_test(TestParaViewSettings "${PPI_PVPYTHON}" TestParaViewSettings.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_baselines}/TestParaViewImage.png" "${ppi_pv_temp}")
 
 if (PPI_MPIEXEC)
   ppi_add_paraview_test(TestParaViewMPI "${Python3_EXECUTABLE}" TestParaViewMPI.py "${ppi_pv_temp}")
@@ -49,8 +51,12 @@ ppi_add_paraview_test(TestParaViewState "${PPI_PVPYTHON}" TestParaViewState.py
 ppi_add_paraview_test(TestParaViewCellTypes "${PPI_PVPYTHON}" TestParaViewCellTypes.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
 
-ppi_add_paraview_test(TestParaViewBadInput "${PPI_PVPYTHON}" TestParaViewBadInput.py
-  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+# one case per ctest (the cases of TestParaViewBadInput.py)
+foreach (case IN ITEMS IntegrationMode PsiTableSize OtherMapper NoScalars EmptyGrid TrianglesOnly
+    ColouredTriangles PolygonalData)
+  ppi_add_paraview_test(TestParaViewBadInput.${case} "${PPI_PVPYTHON}" TestParaViewBadInput.py
+    "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}" ${case})
+endforeach ()
 
 # Opaque geometry in a ParaView view hides and cuts the volume (the mapper
 # reads the opaque depth), as with the stock Volume representation.

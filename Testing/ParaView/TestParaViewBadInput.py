@@ -1,14 +1,32 @@
 """pvpython: bad input to the "Partial Pre-Integration" representation gives a
-clear error (or nothing to draw), never a crash, and leaves it usable.
-Usage: pvpython TestParaViewBadInput.py PLUGIN.so TEMPDIR"""
+clear error (or nothing to draw), never a crash, and leaves it usable. One
+case per run (one ctest each, TestParaViewBadInput.<Case>):
+  IntegrationMode    IntegrationMode 7: an error naming the value; the mapper
+                     clamps it to its largest mode (Exact)
+  PsiTableSize       PsiTableSize 1 and 5000: an error naming the value; the
+                     mapper keeps 512
+  OtherMapper        SetActiveVolumeMapper('Projected tetra'): refused with an
+                     error, ours stays active and renders without error
+  NoScalars          a grid without scalars: the mapper says so
+  EmptyGrid          an empty grid: nothing drawn, no error
+  TrianglesOnly      a grid of triangles only: nothing drawn, no error
+  ColouredTriangles  coloured triangles reach the mapper, which says it draws
+                     tetrahedra only
+  PolygonalData      the representation is not offered for polygonal data (as
+                     the stock Volume representation is not)
+The cases that start from the default scene first check that it renders
+without error.
+Usage: pvpython TestParaViewBadInput.py PLUGIN.so TEMPDIR CASE"""
 import os
 import sys
 
 import ppi_paraview as P
 from paraview import simple
+from ppi_check import Checks
 
-plugin, temp = sys.argv[1:3]
-check = P.Checks("TestParaViewBadInput")
+plugin, temp, case = sys.argv[1:4]
+checks = Checks()
+check = checks.check
 P.load_plugin(plugin, globals())
 messages = P.Messages()
 
@@ -28,47 +46,60 @@ def expect_no_error(what):
     check(not errors, "%s: no error (%d: %s)" % (what, len(errors), errors[:2]))
 
 
-v, source, display = P.wavelet_scene(11)
-mapper = P.mapper(display)
-render(v, "start")
-expect_no_error("the default scene")
+def default_scene():
+    """The default scene (11^3 wavelet), rendered without error: (view, source, display)."""
+    v, source, display = P.wavelet_scene(11)
+    render(v, "start")
+    expect_no_error("the default scene")
+    return v, source, display
+
 
 # Settings the mapper does not accept: an error that names the value; the
 # mapper keeps its setting.
-display.IntegrationMode = 7
-render(v, "mode7")
-expect_error("IntegrationMode = 7", "IntegrationMode = 7", "not accepted")
-check(mapper.GetIntegrationMode() == 2, "IntegrationMode clamped to the largest mode, %d (Exact)" % mapper.GetIntegrationMode())
-for size in (1, 5000):
-    display.PsiTableSize = size
-    render(v, "psi%d" % size)
-    expect_error("PsiTableSize = %d" % size, "PsiTableSize", str(size))
-    check(mapper.GetPsiTableSize() == 512, "PsiTableSize kept at %d" % mapper.GetPsiTableSize())
-display.PsiTableSize = 512
-messages.take()
+def integration_mode():
+    v, source, display = default_scene()
+    mapper = P.mapper(display)
+    display.IntegrationMode = 7
+    render(v, "mode7")
+    expect_error("IntegrationMode = 7", "IntegrationMode = 7", "not accepted")
+    check(mapper.GetIntegrationMode() == 2, "IntegrationMode clamped to the largest mode, %d (Exact)" % mapper.GetIntegrationMode())
+
+
+def psi_table_size():
+    v, source, display = default_scene()
+    mapper = P.mapper(display)
+    for size in (1, 5000):
+        display.PsiTableSize = size
+        render(v, "psi%d" % size)
+        expect_error("PsiTableSize = %d" % size, "PsiTableSize", str(size))
+        check(mapper.GetPsiTableSize() == 512, "PsiTableSize kept at %d" % mapper.GetPsiTableSize())
+
 
 # Another mapper than ours: refused, ours stays active.
-rep = P.vtk_representation(display)
-rep.SetActiveVolumeMapper("Projected tetra")
-expect_error("SetActiveVolumeMapper('Projected tetra')", "Partial Pre-Integration", "Volume")
-check(rep.GetActiveVolumeMapper().GetClassName() == "vtkPartialPreIntegrationMapper",
-      "the active mapper is still a %s" % rep.GetActiveVolumeMapper().GetClassName())
-render(v, "after")
-expect_no_error("rendering afterwards")
+def other_mapper():
+    v, source, display = default_scene()
+    rep = P.vtk_representation(display)
+    rep.SetActiveVolumeMapper("Projected tetra")
+    expect_error("SetActiveVolumeMapper('Projected tetra')", "Partial Pre-Integration", "Volume")
+    check(rep.GetActiveVolumeMapper().GetClassName() == "vtkPartialPreIntegrationMapper",
+          "the active mapper is still a %s" % rep.GetActiveVolumeMapper().GetClassName())
+    render(v, "after")
+    expect_no_error("rendering afterwards")
+
 
 # No scalars at all: the mapper says so.
-bare = simple.PassArrays(Input=simple.Tetrahedralize(Input=P.wavelet(11)), PointDataArrays=[],
-                         CellDataArrays=[])
-v2 = P.view()
-d2 = simple.Show(bare, v2)
-d2.SetRepresentationType(P.REPRESENTATION)
-render(v2, "noscalars")
-expect_error("a grid without scalars", "No array to volume render")
+def no_scalars():
+    bare = simple.PassArrays(Input=simple.Tetrahedralize(Input=P.wavelet(11)), PointDataArrays=[],
+                             CellDataArrays=[])
+    v2 = P.view()
+    d2 = simple.Show(bare, v2)
+    d2.SetRepresentationType(P.REPRESENTATION)
+    render(v2, "noscalars")
+    expect_error("a grid without scalars", "No array to volume render")
+
 
 # Nothing to draw: an empty grid, and a grid of triangles only.
-for name, empty in (("empty grid", simple.Threshold(Input=source, Scalars=["POINTS", "RTData"],
-                                                      LowerThreshold=1e6, UpperThreshold=2e6)),
-                    ("triangles only", simple.Tetrahedralize(Input=simple.Sphere()))):
+def nothing_to_draw(name, empty):
     empty.UpdatePipeline()
     v3 = P.view()
     d3 = simple.Show(empty, v3)
@@ -78,15 +109,39 @@ for name, empty in (("empty grid", simple.Threshold(Input=source, Scalars=["POIN
           "%s (%d cells): nothing drawn" % (name, empty.GetDataInformation().GetNumberOfCells()))
     expect_no_error(name)
 
+
+def empty_grid():
+    source = simple.Tetrahedralize(Input=P.wavelet(11))
+    nothing_to_draw("empty grid", simple.Threshold(Input=source, Scalars=["POINTS", "RTData"],
+                                                   LowerThreshold=1e6, UpperThreshold=2e6))
+
+
+def triangles_only():
+    nothing_to_draw("triangles only", simple.Tetrahedralize(Input=simple.Sphere()))
+
+
 # Coloured triangles reach the mapper, which says it draws tetrahedra only.
-v5 = P.view()
-d5 = simple.Show(simple.Tetrahedralize(Input=simple.Sphere()), v5)
-simple.ColorBy(d5, ("POINTS", "Normals", "X"))
-d5.SetRepresentationType(P.REPRESENTATION)
-render(v5, "triangles_coloured")
-expect_error("coloured triangles", "no 3D cells")
+def coloured_triangles():
+    v5 = P.view()
+    d5 = simple.Show(simple.Tetrahedralize(Input=simple.Sphere()), v5)
+    simple.ColorBy(d5, ("POINTS", "Normals", "X"))
+    d5.SetRepresentationType(P.REPRESENTATION)
+    render(v5, "triangles_coloured")
+    expect_error("coloured triangles", "no 3D cells")
+
 
 # Polygonal data: not offered (as for the stock Volume representation).
-d4 = simple.Show(simple.Sphere(), P.view())
-check(P.REPRESENTATION not in d4.Representation.Available, "not offered for polygonal data")
-check.finish()
+def polygonal_data():
+    d4 = simple.Show(simple.Sphere(), P.view())
+    check(P.REPRESENTATION not in d4.Representation.Available, "not offered for polygonal data")
+
+
+CASES = {"IntegrationMode": integration_mode, "PsiTableSize": psi_table_size,
+         "OtherMapper": other_mapper, "NoScalars": no_scalars, "EmptyGrid": empty_grid,
+         "TrianglesOnly": triangles_only, "ColouredTriangles": coloured_triangles,
+         "PolygonalData": polygonal_data}
+if case in CASES:
+    CASES[case]()
+else:
+    print("no case %r; the cases: %s" % (case, " ".join(CASES)))
+P.finish(checks)

@@ -12,12 +12,14 @@ import os
 import sys
 
 import ppi_paraview as P
+from ppi_check import Checks
 from ppi_paraview import S
 from paraview import servermanager, simple
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 plugin, temp = sys.argv[1:3]
-check = P.Checks("TestParaViewCellTypes")
+checks = Checks()
+check = checks.check
 P.load_plugin(plugin, globals())
 messages = P.Messages()
 
@@ -110,4 +112,4 @@ def run_case(name, make, array, data_type, cell_type):
 # (in a function: the programmable filter's script runs in this module's namespace)
 for name, case in cases.items():
     run_case(name, *case)
-check.finish()
+P.finish(checks)

@@ -17,6 +17,7 @@ import time
 
 import numpy as np
 import ppi_scenes as S
+from ppi_check import Checks
 
 here = os.path.dirname(os.path.abspath(__file__))
 plugin = os.environ["PPI_PLUGIN"]
@@ -87,7 +88,7 @@ if sys.argv[1] == "--window-shot":
     sys.exit(0)
 
 baseline, temp = sys.argv[1:3]
-failures = []
+checks = Checks()
 modes = [("PV_PLUGIN_PATH", [], {"PV_PLUGIN_PATH": plugin_dir}),
          ("--plugins", ["--plugin-search-paths=" + plugin_dir, "--plugins=PartialPreIntegration"],
           {"PV_PLUGIN_PATH": ""})]
@@ -101,18 +102,18 @@ for name, args, env in modes:
         log, _ = gui.communicate()
     text = verdict(out) or "(no verdict: the script did not run)\n"
     print("--- %s: paraview exited with %d\n%s" % (name, gui.returncode, text), end="")
-    ok = (gui.returncode == 0 and "plugin loaded by the GUI: True" in text
-          and "representation: 'Partial Pre-Integration'" in text
-          and "mapper cells: 40000" in text and "errors: 0 " in text)
+    ok = checks.check(gui.returncode == 0 and "plugin loaded by the GUI: True" in text
+                      and "representation: 'Partial Pre-Integration'" in text
+                      and "mapper cells: 40000" in text and "errors: 0 " in text,
+                      "%s: paraview exited with 0, the plugin loaded, the representation drew "
+                      "40000 cells, no errors" % name)
     if ok:
         reader = S.vtk.vtkPNGReader()
         reader.SetFileName(out)
         reader.Update()
         error = S.compare_with_baseline(reader.GetOutput(), baseline)
-        print("image error %g against %s" % (error, baseline))
-        ok = error <= S.IMAGE_THRESHOLD
+        ok = checks.check(error <= S.IMAGE_THRESHOLD,
+                          "%s: image error %g against %s" % (name, error, baseline))
     if not ok:
         print(log[-3000:])
-        failures.append(name)
-print("TestParaViewGUI: %s" % ("FAILED: " + ", ".join(failures) if failures else "passed"))
-sys.exit(1 if failures else 0)
+sys.exit(checks.finish())

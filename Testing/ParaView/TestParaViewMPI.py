@@ -15,6 +15,7 @@ import sys
 
 import numpy as np
 import ppi_scenes as S
+from ppi_check import Checks
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 MAX_LEVELS = 8           # largest difference of a channel, in 1/255
@@ -25,13 +26,8 @@ CELLS = 5 * 20 ** 3      # the default scene's tetrahedra
 temp = sys.argv[1]
 env = os.environ
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ppi_render_scene.py")
-failures = []
-
-
-def check(ok, what):
-    print("%s: %s" % ("ok" if ok else "FAILED", what), flush=True)
-    if not ok:
-        failures.append(what)
+checks = Checks()
+check = checks.check
 
 
 def run(command, out):
@@ -73,7 +69,7 @@ mpi = run([env["PPI_MPIEXEC"], "--allow-run-as-root", "--oversubscribe", "-np", 
 check(serial == [CELLS], "serial: cells drawn %s" % serial)
 check(len(mpi) == 2 and min(mpi) > 0 and sum(mpi) == CELLS,
       "2 ranks: cells drawn per rank %s (sum %d of %d)" % (mpi, sum(mpi), CELLS))
-if not failures:
+if not checks.failures:
     a, b = load(serial_png), load(mpi_png)
     stats = difference(a, b)
     check(close(stats), "2 ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off by > 2 "
@@ -87,5 +83,4 @@ if not failures:
     flipped = difference(a, a[::-1])
     check(not close(flipped), "the tolerance rejects the flipped serial image (max %d, mean %.2f)"
           % (flipped[0], flipped[1]))
-print("TestParaViewMPI: %s" % ("FAILED: " + "; ".join(failures) if failures else "passed"))
-sys.exit(1 if failures else 0)
+sys.exit(checks.finish())

@@ -11,11 +11,13 @@ import sys
 
 import numpy as np
 import ppi_paraview as P
+from ppi_check import Checks
 from paraview import simple
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 plugin, temp = sys.argv[1:3]
-check = P.Checks("TestParaViewOpaqueGeometry")
+checks = Checks()
+check = checks.check
 P.load_plugin(plugin, globals())
 # on the camera's line of sight, 30 from the centre: wholly in front of the volume
 SPHERE = {"Center": [14.1, 10.3, 24.4], "Radius": 4.0, "ThetaResolution": 32, "PhiResolution": 32}
@@ -52,4 +54,4 @@ for representation in ("Volume", P.REPRESENTATION):
           % (representation, 100 * outside))
     check(inside <= 2, "%s: the sphere's pixels are the sphere's (largest difference %d/255)"
           % (representation, inside))
-check.finish()
+P.finish(checks)

@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import ppi_paraview as P
+from ppi_check import Checks
 from ppi_paraview import S
 
 plugin, temp = sys.argv[1:3]
@@ -20,7 +21,9 @@ loaded_png = os.path.join(temp, "TestParaViewState-loaded.png")
 # ours in the "Partial Pre-Integration" group of the GUI.
 SETTINGS = {"IntegrationMode": "Average", "PsiTableSize": 64, "ScalarOpacityUnitDistance": 2.5,
             "InteractiveImageSampleDistance": 3.0}
-check = P.Checks("TestParaViewState (%s)" % ("load" if load else "save"))
+checks = Checks()
+check = checks.check
+print("TestParaViewState: %s" % ("loading the state" if load else "saving the state"))
 P.load_plugin(plugin, globals())
 messages = P.Messages()
 
@@ -40,7 +43,7 @@ if not load:
     child = subprocess.run([os.environ.get("PPI_PVPYTHON", "pvpython"), os.path.abspath(__file__),
                             plugin, temp, "--load"], stdout=subprocess.PIPE,
                            stderr=subprocess.STDOUT, text=True, timeout=120)
-    print(child.stdout)
+    print("".join("  load: " + line + "\n" for line in child.stdout.splitlines()), end="")
     check(child.returncode == 0, "loading the state in a fresh pvpython (exit code %d)"
           % child.returncode)
 else:
@@ -73,4 +76,4 @@ else:
           "and differs from the default settings' image (error %g)" % default)
 errors = messages.take()
 check(not errors, "no VTK errors (%d: %s)" % (len(errors), errors[:3]))
-check.finish()
+P.finish(checks)

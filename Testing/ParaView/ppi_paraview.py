@@ -1,4 +1,5 @@
-"""Scenes and checks shared by the ParaView tests (pvpython, pvbatch, paraview --script).
+"""Scenes shared by the ParaView tests (pvpython, pvbatch, paraview --script); their
+checks are ppi_check.Checks (Testing/Python), ended by finish() here.
 
 The scene is the one of the VTK tests (Testing/Python/ppi_scenes.py): VTK's
 wavelet, tetrahedralized, with ppi_scenes.wavelet_property()'s transfer
@@ -173,22 +174,11 @@ def read_png(path):
     return reader.GetOutput()
 
 
-class Checks:
-    """Named pass/fail checks; finish() prints the verdict and exits with it."""
-
-    def __init__(self, name):
-        self.name, self.failures = name, []
-
-    def __call__(self, ok, what):
-        print("%s: %s" % ("ok" if ok else "FAILED", what), flush=True)
-        if not ok:
-            self.failures.append(what)
-        return ok
-
-    def finish(self):
-        print("%s: %s" % (self.name, "FAILED: " + "; ".join(self.failures)
-                          if self.failures else "passed"), flush=True)
-        # pvpython 5.11 crashes in sys.exit() while a session with a render
-        # view is still connected (also without this plugin): disconnect first.
-        Disconnect()
-        sys.exit(1 if self.failures else 0)
+def finish(checks):
+    """Ends a pvpython test: prints the checks' closing line (ppi_check.Checks)
+    and exits with their verdict."""
+    code = checks.finish()
+    # pvpython 5.11 crashes in sys.exit() while a session with a render
+    # view is still connected (also without this plugin): disconnect first.
+    Disconnect()
+    sys.exit(code)
