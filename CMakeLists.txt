@@ -111,6 +111,9 @@ endif ()
 # ppi-render, the command-line renderer.
 add_subdirectory(Tools)
 
+# The benchmarks and the demo (not tests).
+add_subdirectory(Benchmarks)
+
 # build/env.sh: source it to use the build from Python, pvpython and ParaView.
 configure_file("${CMAKE_SOURCE_DIR}/Testing/env.sh.in" "${CMAKE_BINARY_DIR}/env.sh" @ONLY)
 

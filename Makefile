@@ -48,15 +48,15 @@ test-sanitize: deps
 
 demo: build
 	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \
-	  $(XVFB) $(PYTHON) Testing/Python/demo.py $(BUILD)/demo
+	  $(XVFB) $(PYTHON) Benchmarks/demo.py $(BUILD)/demo
 
 bench: build
 	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \
-	  $(XVFB) $(PYTHON) Testing/Python/bench.py --out $(BUILD)/bench
+	  $(XVFB) $(PYTHON) Benchmarks/bench.py --out $(BUILD)/bench
 
 bench-quick: build
 	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python \
-	  $(XVFB) $(PYTHON) Testing/Python/bench.py --quick --out $(BUILD)/bench-quick
+	  $(XVFB) $(PYTHON) Benchmarks/bench.py --quick --out $(BUILD)/bench-quick
 
 # PACK_OPTIONS: --readers (PLOT3D, Exodus II), --mesa (llvmpipe for machines without a GPU driver)
 PACK_OPTIONS ?= --readers
@@ -73,5 +73,5 @@ clean:
 # still and interactive (LOD) frame times in ParaView (needs ../shared/data for Blunt Fin)
 bench-paraview: build
 	. $(BUILD)/env.sh && PYTHONPATH=$$PYTHONPATH:$(CURDIR)/Testing/Python:$(CURDIR)/Testing/ParaView \
-	  $(XVFB) pvpython Testing/ParaView/bench_paraview.py \
+	  $(XVFB) pvpython Benchmarks/bench_paraview.py \
 	  "$${PV_PLUGIN_PATH%%:*}/PartialPreIntegration.so" $(CURDIR)/../shared/data

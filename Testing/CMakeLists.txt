@@ -22,7 +22,7 @@ foreach (name IN ITEMS
   ppi_add_python_test(${name} ${name}.py)
 endforeach ()
 # make bench-quick: the facts that must always hold (never timings)
-add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/bench.py"
+add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Benchmarks/bench.py"
   --quick --no-scaling --frames 1 --out "${CMAKE_BINARY_DIR}/bench-quick")
 set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABELS "render;python;bench")
 ppi_add_python_test(TestFuzz TestFuzz.py 200)

@@ -81,8 +81,3 @@ foreach (context IN ITEMS egl osmesa)
   endforeach ()
   file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/${context}")
 endforeach ()
-
-# not a test: build/bin/BenchSort [cells] times the per-frame sorts
-add_executable(BenchSort BenchSort.cxx)
-target_link_libraries(BenchSort PRIVATE PPICore)
-target_compile_options(BenchSort PRIVATE ${ppi_warnings})

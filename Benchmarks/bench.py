@@ -27,7 +27,7 @@ import vtk
 import ppi_scenes as S
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_DATA = os.environ.get("PPI_DATA_DIR", os.path.join(HERE, "..", "..", "..", "shared", "data"))
+DEFAULT_DATA = os.environ.get("PPI_DATA_DIR", os.path.join(HERE, "..", "..", "shared", "data"))
 
 
 # ---------------------------------------------------------------- scenes
