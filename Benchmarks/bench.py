@@ -25,6 +25,7 @@ import numpy as np
 import vtk
 
 import ppi_scenes as S
+from ppi_check import Checks
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_DATA = os.environ.get("PPI_DATA_DIR", os.path.join(HERE, "..", "..", "shared", "data"))
@@ -459,22 +460,21 @@ def markdown(results):
     return "\n".join(lines) + "\n"
 
 
-def quick_facts(results):
-    failures = []
+def quick_facts(results, checks):
+    """Checks the facts that must always hold (never a timing) with checks.check()."""
     for scene in results["scenes"]:
         by = {r["renderer"]: r for r in scene["renderers"]}
         ppi = by["ours partial pre-integration"]["error_float_rgba"]["max"]
         avg = by["ours average"]["error_float_rgba"]["max"]
-        if scene.get("extreme") and not ppi < avg:
-            failures.append("%s: partial pre-integration error %.3g not below Average's %.3g" % (scene["name"], ppi, avg))
+        if scene.get("extreme"):
+            checks.check(ppi < avg, "%s: partial pre-integration error %.3g below Average's %.3g" % (scene["name"], ppi, avg))
         for r in scene["renderers"]:
             t = r["options"].get("table", 512 if r["options"].get("mode") == "partial" else None)
             if r["renderer"].startswith("ours") and r["options"].get("mode") == "partial" and t and t >= 512 \
                     and r["options"].get("split", True) and r["options"].get("sort") is None \
                     and r["options"].get("sample_distance", 1) == 1:
-                if r["error_float_rgba"]["max"] > 1 / 255.0:
-                    failures.append("%s: %s error %.4f > 1/255" % (scene["name"], r["renderer"], r["error_float_rgba"]["max"]))
-    return failures
+                checks.check(r["error_float_rgba"]["max"] <= 1 / 255.0,
+                             "%s: %s error %.4f <= 1/255" % (scene["name"], r["renderer"], r["error_float_rgba"]["max"]))
 
 
 def replot(out):
@@ -537,11 +537,10 @@ def main():
     trade_plot(results, os.path.join(args.out, "trade.png"))
     print("\nwrote %s/results.json, results.md, trade.png and one PNG per scene" % args.out)
     if args.quick:
-        failures = quick_facts(results)
-        for f in failures:
-            print("FAIL " + f)
-        print("bench-quick facts: %d passed, %d failed" % (0 if failures else 1, len(failures)))
-        return 1 if failures else 0
+        print("bench-quick facts:")
+        checks = Checks()
+        quick_facts(results, checks)
+        return checks.finish()
     return 0
 
 
