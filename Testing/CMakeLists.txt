@@ -11,19 +11,23 @@ endfunction ()
 ppi_add_python_test(TestPythonImport TestPythonImport.py)
 ppi_add_python_test(TestPythonImage TestPythonImage.py
   "${CMAKE_SOURCE_DIR}/Data/Baseline/TestPartialPreIntegrationImage.png" "${CMAKE_BINARY_DIR}/Testing/Temporary")
-ppi_add_python_test(TestExactWhereNeeded TestExactWhereNeeded.py)
+# One behaviour per test: Python/<name>.py, no arguments.
+foreach (name IN ITEMS
+    TestSplitNarrowOpacityPeak TestOpacityOneBothConventions TestConstantAttenuation
+    TestCellScalars TestSmoothColourMapKeyNodes TestUploadsOnlyWhatChanged
+    TestVisibilityOrderReused TestTimeSeriesOneMapper TestChangesPickedUp
+    TestSeveralVolumesInOneRenderer TestTranslucentSurfaceNotCut TestCameraInside
+    TestInteractiveImageSampleDistance TestImageSampleDistanceSettings
+    TestInteractiveOpaqueGeometry TestFacePlaneRays TestScalarOffset TestVectorComponents)
+  ppi_add_python_test(${name} ${name}.py)
+endforeach ()
 # make bench-quick: the facts that must always hold (never timings)
-add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/bench.py"
+add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Benchmarks/bench.py"
   --quick --no-scaling --frames 1 --out "${CMAKE_BINARY_DIR}/bench-quick")
 set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABELS "render;python;bench")
 ppi_add_python_test(TestFuzz TestFuzz.py 200)
-ppi_add_python_test(TestOpaqueGeometry TestOpaqueGeometry.py "${CMAKE_BINARY_DIR}/Testing/Temporary")
-ppi_add_python_test(TestCameraInside TestCameraInside.py)
-ppi_add_python_test(TestChangingData TestChangingData.py)
-ppi_add_python_test(TestImageSampleDistance TestImageSampleDistance.py)
-ppi_add_python_test(TestFacePlaneRays TestFacePlaneRays.py)
-ppi_add_python_test(TestScalarOffset TestScalarOffset.py)
-ppi_add_python_test(TestVectorComponents TestVectorComponents.py)
+ppi_add_python_test(TestOpaqueSurfacesCutVolume TestOpaqueSurfacesCutVolume.py
+  "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 # The same baseline from Python under the headless contexts, no X display
 # (Python loads VTK privately, so OSMesa needs the GL redirect preloaded).
@@ -67,6 +71,10 @@ ppi_add_render_test(TestPPIRenderExodus auto "${PPI_DATA_DIR}/disk_out_ref.ex2" 
 add_test(NAME TestPPIRenderErrors COMMAND "${Python3_EXECUTABLE}" "${ppi_render_test}" errors
   $<TARGET_FILE:ppi-render> "${ppi_render_out}/errors" "${PPI_DATA_DIR}")
 set_tests_properties(TestPPIRenderErrors PROPERTIES ENVIRONMENT "${ppi_python_env}"
+  LABELS "headless;ppi-render")
+add_test(NAME TestPPIRenderHelp COMMAND "${Python3_EXECUTABLE}" "${ppi_render_test}" help
+  $<TARGET_FILE:ppi-render> "${ppi_render_out}/help")
+set_tests_properties(TestPPIRenderHelp PROPERTIES ENVIRONMENT "${ppi_python_env}"
   LABELS "headless;ppi-render")
 
 # libppiGLRedirect must forward every GL function the binaries call directly.
