@@ -26,6 +26,10 @@ add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Be
   --quick --no-scaling --frames 1 --out "${CMAKE_BINARY_DIR}/bench-quick")
 set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABELS "render;python;bench")
 ppi_add_python_test(TestFuzz TestFuzz.py 200)
+# more seeds: every pixel within 1/1024 must hold on any seed, not one
+foreach (seed IN ITEMS 99 31337)
+  ppi_add_python_test(TestFuzzSeed${seed} TestFuzz.py 200 ${seed})
+endforeach ()
 ppi_add_python_test(TestOpaqueSurfacesCutVolume TestOpaqueSurfacesCutVolume.py
   "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
