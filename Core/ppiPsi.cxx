@@ -247,7 +247,15 @@ double IndexFromDepth(PsiIndex kind, double x)
   {
     return 1.0;
   }
-  return kind == PsiIndex::Gamma ? x / (1.0 + x) : 1.0 - 1.0 / std::sqrt(1.0 + x);
+  switch (kind)
+  {
+    case PsiIndex::Gamma:
+      return x / (1.0 + x);
+    case PsiIndex::Sqrt:
+      return 1.0 - 1.0 / std::sqrt(1.0 + x);
+    default:
+      return 1.0 - 1.0 / std::sqrt(std::sqrt(1.0 + x));
+  }
 }
 
 double DepthFromIndex(PsiIndex kind, double p)
@@ -261,7 +269,8 @@ double DepthFromIndex(PsiIndex kind, double p)
     return p / (1.0 - p);
   }
   const double q = 1.0 - p;
-  return 1.0 / (q * q) - 1.0;
+  const double q2 = q * q;
+  return kind == PsiIndex::Sqrt ? 1.0 / q2 - 1.0 : 1.0 / (q2 * q2) - 1.0;
 }
 
 const std::vector<float>& PsiTable(int n, PsiIndex kind)
@@ -293,7 +302,9 @@ double PsiFromTable(const std::vector<float>& table, int n, PsiIndex kind, doubl
 {
   // The index exactly as the shader computes it (float32, GLSL built-ins).
   glm::vec2 x(static_cast<float>(a), static_cast<float>(b));
-  glm::vec2 p = kind == PsiIndex::Gamma ? x / (1.0f + x) : 1.0f - glm::inversesqrt(1.0f + x);
+  glm::vec2 p = kind == PsiIndex::Gamma ? x / (1.0f + x)
+    : kind == PsiIndex::Sqrt            ? 1.0f - glm::inversesqrt(1.0f + x)
+                                        : 1.0f - glm::inversesqrt(glm::sqrt(1.0f + x));
   p = glm::clamp(p, 0.0f, 1.0f);
   // texel-centre coordinate (p (N-1) + 0.5) / N maps back to texel space p (N-1)
   const double fx = p.x * (n - 1.0), fy = p.y * (n - 1.0);

@@ -50,7 +50,10 @@ std::vector<float> PsiSeriesCoefficients(int maxOrder);
 enum class PsiIndex
 {
   Gamma, // Moreland: gamma = x / (1 + x)
-  Sqrt   // u = 1 - 1/sqrt(1 + x): removes gamma's square-root edge (NOTES.md section 3)
+  Sqrt,  // u = 1 - 1/sqrt(1 + x): removes gamma's square-root edge (NOTES.md section 3)
+  FourthRoot // u = 1 - (1 + x)^(-1/4): also the first-order edge of Sqrt for x > (N-1)^2,
+             // where Psi ~ v erfcx(a v) in v = 1 - u; the mapper's (max error 5.2e-6 at
+             // 512^2 over the whole domain, 0 and infinity included, against Sqrt's 2.4e-4)
 };
 double IndexFromDepth(PsiIndex kind, double x);
 double DepthFromIndex(PsiIndex kind, double p); // p = 1 gives +inf
@@ -60,7 +63,7 @@ double DepthFromIndex(PsiIndex kind, double p); // p = 1 gives +inf
  * back index along y), last row/column = the limit 0. Built once per (N, kind)
  * and shared by every caller in the process (thread-safe).
  */
-const std::vector<float>& PsiTable(int n, PsiIndex kind = PsiIndex::Sqrt);
+const std::vector<float>& PsiTable(int n, PsiIndex kind = PsiIndex::FourthRoot);
 
 /**
  * What the GPU computes: bilinear lookup with texel-centre addressing in an

@@ -369,7 +369,7 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePsiTable(Mapper* self, vtk
     return;
   }
   const int n = self->PsiTableSize;
-  const std::vector<float>& table = ppi::PsiTable(n, ppi::PsiIndex::Sqrt);
+  const std::vector<float>& table = ppi::PsiTable(n, ppi::PsiIndex::FourthRoot);
   vtkTextureObject* tex = this->PsiTexture;
   tex->SetContext(win);
   tex->SetInternalFormat(GL_R32F);

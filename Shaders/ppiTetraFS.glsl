@@ -179,7 +179,8 @@ vec4 integrate(vec4 front, vec4 back, float D)
 #ifdef PPI_CONSTANT_TAU
   float psi = (1.0 - exp(-a)) / a;
 #elif PPI_MODE == PPI_MODE_TABLE
-  vec2 u = 1.0 - inversesqrt(1.0 + vec2(a, b));
+  // the table's index u = 1 - (1 + tau D)^(-1/4) (ppi::PsiIndex::FourthRoot)
+  vec2 u = 1.0 - inversesqrt(sqrt(1.0 + vec2(a, b)));
   float psi = textureLod(psiTexture, u * psiMap.x + psiMap.y, 0.0).r;
 #else
   float psi = psiExact(a, b, zeta);

@@ -3,6 +3,7 @@
 #include "ppiPsi.h"
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -135,6 +136,46 @@ int main(int argc, char* argv[])
     // corners: exact values at the grid points Psi(0,0)=1 and the limit row 0
     Check(tu[0] == 1.0f && tu[n - 1] == 0.0f && tu[static_cast<size_t>(n) * n - 1] == 0.0f,
       "TableCorners", tu[0], 1.0, n, 0);
+  }
+  // 4. The mapper's table (fourth-root index) over the whole domain: a dense
+  //    log grid of tau D from 1e-8 to 1e12 (100 per decade) plus 0 and
+  //    infinity, front and back; the index computed in float as the shader does.
+  std::vector<double> depths = { 0.0 };
+  for (int k = -800; k <= 1200; ++k)
+  {
+    depths.push_back(std::pow(10.0, k / 100.0));
+  }
+  depths.push_back(std::numeric_limits<double>::infinity());
+  const int domainSizes[] = { 256, 512, 1024 };
+  const double domainBound[] = { 1e-4, 1e-5, 3e-6 };
+  for (int t = 0; t < 3; ++t)
+  {
+    const int n = domainSizes[t];
+    const auto& t4 = ppi::PsiTable(n, ppi::PsiIndex::FourthRoot);
+    const auto& t2 = ppi::PsiTable(n, ppi::PsiIndex::Sqrt);
+    double max4 = 0, max2 = 0, wa = 0, wb = 0;
+    for (const double a : depths)
+    {
+      for (const double b : depths)
+      {
+        const double exact = ppi::Psi(a, b);
+        const double e4 = std::abs(ppi::PsiFromTable(t4, n, ppi::PsiIndex::FourthRoot, a, b) - exact);
+        if (e4 > max4)
+        {
+          max4 = e4;
+          wa = a;
+          wb = b;
+        }
+        max2 = std::max(max2, std::abs(ppi::PsiFromTable(t2, n, ppi::PsiIndex::Sqrt, a, b) - exact));
+      }
+    }
+    std::printf("Table %4d, whole domain [0, inf]: fourth root max %.3g (at %.3g, %.3g; bound %.2g), "
+                "square root %.3g\n",
+      n, max4, wa, wb, domainBound[t], max2);
+    Check(max4 <= domainBound[t], "TableWholeDomain", max4, domainBound[t], n, 0);
+    Check(max4 < max2, "FourthRootBeatsSqrt", max4, max2, n, 0);
+    Check(t4[0] == 1.0f && t4[n - 1] == 0.0f && t4[static_cast<size_t>(n) * n - 1] == 0.0f,
+      "TableCornersFourthRoot", t4[0], 1.0, n, 0);
   }
   std::printf("%d failures\n", failures);
   return failures == 0 ? 0 : 1;
