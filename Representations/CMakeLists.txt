@@ -17,6 +17,7 @@ vtk_module_add_module(PartialPreIntegration::vtkPartialPreIntegration
     vtkPartialPreIntegrationReference
   SOURCES
     ppiVTKTransferFunction.cxx
+    vtkPartialPreIntegrationMapperData.cxx
     vtkPartialPreIntegrationMapperInternals.cxx
     ${shader_sources}
   PRIVATE_HEADERS

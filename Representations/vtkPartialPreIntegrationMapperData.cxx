@@ -1,0 +1,406 @@
+// The CPU phases of vtkPartialPreIntegrationMapper::Render(): the mesh, the
+// scalars and the transfer function as the GPU sees them, the view, the
+// visibility order and the pieces. The GL phases are in
+// vtkPartialPreIntegrationMapperInternals.cxx.
+#include "vtkPartialPreIntegrationMapperInternals.h"
+
+#include "ppiTetra.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPoints.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+
+// Other cells than tetrahedra: tetrahedralize (as ParaView's volume representation does).
+vtkUnstructuredGrid* vtkPartialPreIntegrationMapper::Internals::Tetrahedra(Mapper* self, vtkUnstructuredGrid* input)
+{
+  if (!input || input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
+  {
+    return nullptr; // nothing to draw
+  }
+  if (input->IsHomogeneous() && input->GetCellType(0) == VTK_TETRA)
+  {
+    return input;
+  }
+  if (this->TetrahedralizedTime != input->GetMTime())
+  {
+    this->Tetrahedralize->SetInputData(input);
+    this->Tetrahedralize->TetrahedraOnlyOn();
+    this->Tetrahedralize->Update();
+    this->TetrahedralizedTime = input->GetMTime();
+    if (this->Tetrahedralize->GetOutput()->GetNumberOfCells() > 0)
+    {
+      vtkWarningWithObjectMacro(self,
+        "The input has cells other than tetrahedra; rendering its tetrahedralization ("
+          << this->Tetrahedralize->GetOutput()->GetNumberOfCells() << " tetrahedra)");
+    }
+  }
+  vtkUnstructuredGrid* tets = this->Tetrahedralize->GetOutput();
+  if (tets->GetNumberOfCells() == 0)
+  {
+    vtkErrorWithObjectMacro(self, "The input has no 3D cells: nothing to volume render");
+    return nullptr;
+  }
+  return tets;
+}
+
+// The points (re-centred, float), the cells that are drawn and what the sorts need of them.
+bool vtkPartialPreIntegrationMapper::Internals::UpdateMesh(Mapper* self, vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* win)
+{
+  vtkPoints* pts = input->GetPoints();
+  const vtkMTimeType geometryTime =
+    std::max(pts->GetMTime(), input->GetCells() ? input->GetCells()->GetMTime() : 0);
+  if (this->GeometryTime == geometryTime && this->Context == win)
+  {
+    return false;
+  }
+  (void)self;
+  double bounds[6];
+  pts->GetBounds(bounds);
+  for (int c = 0; c < 3; ++c)
+  {
+    this->Center[c] =
+      std::isfinite(bounds[2 * c]) ? 0.5 * (bounds[2 * c] + bounds[2 * c + 1]) : 0.0;
+  }
+  const vtkIdType np = pts->GetNumberOfPoints();
+  this->Points.resize(4 * static_cast<size_t>(np));
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double p[3];
+    pts->GetPoint(i, p);
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Points[4 * i + c] = static_cast<float>(p[c] - this->Center[c]);
+    }
+  }
+  this->Tets.clear();
+  this->Centroids.clear();
+  this->Spheres.clear();
+  this->Planes.clear();
+  this->Neighbors.clear();
+  this->CellIds.clear();
+  const vtkIdType nc = input->GetNumberOfCells();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    input->GetCellPoints(c, npts, ids);
+    if (npts != 4)
+    {
+      continue; // cannot happen: the input is all tetrahedra here
+    }
+    // re-centred corners; zero-volume cells are skipped (their integral is zero)
+    double q[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      pts->GetPoint(ids[k], q[k]);
+      for (int j = 0; j < 3; ++j)
+      {
+        q[k][j] -= this->Center[j];
+      }
+    }
+    double g[16], centre[3], power;
+    if (ppi::TetHalfSpaces(q, g) == 0.0 || !ppi::TetPowerSphere(q, centre, power))
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      this->Tets.push_back(static_cast<uint32_t>(ids[k]));
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      this->Centroids.push_back(
+        static_cast<float>(0.25 * (q[0][j] + q[1][j] + q[2][j] + q[3][j])));
+      this->Spheres.push_back(centre[j]);
+    }
+    this->Spheres.push_back(power);
+    this->Planes.insert(this->Planes.end(), g, g + 16);
+    this->CellIds.push_back(c);
+  }
+  this->Tets.shrink_to_fit(); // built by push_back: give back the slack
+  this->Centroids.shrink_to_fit();
+  this->Spheres.shrink_to_fit();
+  this->Planes.shrink_to_fit();
+  this->CellIds.shrink_to_fit();
+  this->GeometryTime = geometryTime;
+  return true;
+}
+
+// The scalar of each point (or drawn cell): the selected value of each tuple
+// (ppi::SelectScalars), computed in double and stored in float in the frame of
+// the data's finite range (ppi::ScalarFrame), whatever their offset from zero.
+bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self,
+  vtkDataArray* scalars, bool cellData, vtkVolumeProperty* property,
+  bool force, bool& changed)
+{
+  ppi::ScalarSelection selection;
+  std::string error;
+  if (!ppi::SelectScalars(property, scalars, selection, error))
+  {
+    if (error != this->ReportedScalarError) // once, not every frame
+    {
+      vtkErrorWithObjectMacro(self, "Cannot volume render the array "
+          << (scalars->GetName() ? scalars->GetName() : "(unnamed)") << ": " << error);
+      this->ReportedScalarError = error;
+    }
+    return false;
+  }
+  this->ReportedScalarError.clear();
+  changed = force || this->ScalarArray != scalars || this->ScalarTime != scalars->GetMTime() ||
+    this->CellData != cellData || !(this->Selection == selection);
+  if (!changed)
+  {
+    return true;
+  }
+  this->CellData = cellData;
+  this->Selection = selection;
+  std::vector<double> values;
+  ppi::ScalarValues(scalars, selection, cellData ? &this->CellIds : nullptr, values);
+  double lo = VTK_DOUBLE_MAX, hi = VTK_DOUBLE_MIN;
+  vtkIdType nonFinite = 0;
+  for (const double s : values)
+  {
+    if (std::isfinite(s))
+    {
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    nonFinite += !std::isfinite(s);
+  }
+  this->ScalarRange[0] = lo;
+  this->ScalarRange[1] = hi;
+  this->ValueFrame = ppi::ScalarFrame::ForRange(lo, hi);
+  if (cellData)
+  {
+    this->CellScalars.resize(values.size());
+    for (size_t k = 0; k < values.size(); ++k)
+    {
+      this->CellScalars[k] = static_cast<float>(this->ValueFrame(values[k]));
+    }
+  }
+  else
+  {
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      this->Points[4 * i + 3] = static_cast<float>(this->ValueFrame(values[i]));
+    }
+  }
+  if (nonFinite && nonFinite != this->NonFiniteScalars)
+  {
+    vtkWarningWithObjectMacro(self, << nonFinite << (cellData ? " cells" : " points")
+                                    << " have NaN or infinite scalars; the cells using them are "
+                                       "not rendered");
+  }
+  this->NonFiniteScalars = nonFinite;
+  return true;
+}
+
+// What the GPU integrates: the function (ppiVTKTransferFunction), its key
+// nodes in float, and which cells they cut. Rebuilt only when changed (the
+// functions' own times and the unit distance: a vtkVolumeProperty's MTime
+// also moves whenever another volume starts using it).
+bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
+  Mapper* self, vtkVolumeProperty* property, bool force, bool& changed)
+{
+  vtkMTimeType tfTime = 0;
+  const int channels = property->GetColorChannels(0);
+  for (vtkObject* f : { static_cast<vtkObject*>(property->GetRGBTransferFunction(0)),
+         static_cast<vtkObject*>(property->GetScalarOpacity(0)),
+         static_cast<vtkObject*>(channels == 1 ? property->GetGrayTransferFunction(0) : nullptr) })
+  {
+    tfTime = std::max(tfTime, f ? f->GetMTime() : 0);
+  }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  changed = force || this->Property != property || this->TransferFunctionTime != tfTime ||
+    this->UnitDistance != unitDistance || this->Channels != channels ||
+    this->Convention != self->AttenuationConvention ||
+    this->TransferFunctionSamples != self->TransferFunctionSize;
+  if (!changed)
+  {
+    return true;
+  }
+  std::string error;
+  const ppi::Attenuation convention = self->AttenuationConvention == Mapper::LINEAR
+    ? ppi::Attenuation::Linear
+    : ppi::Attenuation::Logarithmic;
+  if (!ppi::TransferFunctionFromProperty(
+        property, this->ScalarRange, convention, self->TransferFunctionSize, this->TF, error))
+  {
+    vtkErrorWithObjectMacro(self, "Invalid volume property: " << error);
+    this->Property = nullptr;
+    return false;
+  }
+  const std::vector<double>& nodes = this->TF.Nodes;
+  this->ConstantTau = !nodes.empty();
+  for (const auto& v : this->TF.Values)
+  {
+    this->ConstantTau = this->ConstantTau && v[3] == this->TF.Values.front()[3];
+  }
+  // the nodes the GPU sees, in float and in the scalars' frame: those where the
+  // function bends (a smooth colour map of hundreds of nodes needs a few)
+  this->NodePositions.clear();
+  this->NodeValues.clear();
+  for (const size_t k : ppi::KeyNodes(this->TF))
+  {
+    this->NodePositions.push_back(static_cast<float>(this->ValueFrame(nodes[k])));
+    for (int c = 0; c < 4; ++c)
+    {
+      this->NodeValues.push_back(static_cast<float>(std::min(this->TF.Values[k][c], 1e30)));
+    }
+  }
+  // which cells they cut: a cut cell is one piece (its first interval) or, split, one per interval
+  const float* values = this->CellData ? this->CellScalars.data() : this->Points.data() + 3;
+  const size_t stride = this->CellData ? 1 : 4;
+  const size_t nvalues = this->CellData ? this->CellScalars.size() : this->Points.size() / 4;
+  ppi::NodeBrackets(this->NodePositions, values, nvalues, stride, this->PointNodes);
+  this->NeedsSplit = ppi::CellNodes(this->Tets.data(), this->CellIds.size(), this->CellData,
+    this->PointNodes, values, stride, this->CellNodes);
+  this->TransferFunctionTime = tfTime;
+  this->UnitDistance = unitDistance;
+  this->Channels = channels;
+  this->Property = property;
+  this->Convention = self->AttenuationConvention;
+  this->TransferFunctionSamples = self->TransferFunctionSize;
+  return true;
+}
+
+// The camera in double: model (re-centred) to view, view to clip, the eye in
+// model coordinates; the image size for this render's sample distance.
+bool vtkPartialPreIntegrationMapper::Internals::SetUpFrame(Mapper* self, vtkRenderer* renderer, vtkVolume* volume,
+  vtkOpenGLRenderWindow* win, Frame& frame)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  frame.Perspective = !camera->GetParallelProjection();
+  renderer->GetTiledSizeAndOrigin(
+    &frame.ViewSize[0], &frame.ViewSize[1], &frame.ViewOrigin[0], &frame.ViewOrigin[1]);
+  if (frame.ViewSize[0] <= 0 || frame.ViewSize[1] <= 0)
+  {
+    return false;
+  }
+  // the volume's own image: coarser for interactive renders when asked
+  const bool interactive = win->GetDesiredUpdateRate() >= self->InteractiveUpdateRate;
+  frame.SampleDistance =
+    interactive ? self->InteractiveImageSampleDistance : self->ImageSampleDistance;
+  self->LastImageSampleDistance = frame.SampleDistance;
+  for (int c = 0; c < 2; ++c)
+  {
+    frame.ImageSize[c] =
+      std::max(1, static_cast<int>(std::ceil(frame.ViewSize[c] / frame.SampleDistance)));
+  }
+  vtkNew<vtkMatrix4x4> recentre;
+  for (int c = 0; c < 3; ++c)
+  {
+    recentre->SetElement(c, 3, this->Center[c]);
+  }
+  vtkMatrix4x4::Multiply4x4(volume->GetMatrix(), recentre, frame.MCVC);
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), frame.MCVC, frame.MCVC);
+  frame.VCDC = camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+  for (int c = 0; c < 4; ++c)
+  {
+    frame.NearPlaneVC[c] = frame.VCDC->GetElement(2, c) + frame.VCDC->GetElement(3, c);
+  }
+  frame.EyeVC[2] = frame.Perspective ? 0.0 : -1.0;
+  vtkNew<vtkMatrix4x4> vcmc;
+  vtkMatrix4x4::Invert(frame.MCVC, vcmc);
+  vcmc->MultiplyPoint(frame.EyeMC, frame.EyeMC);
+  vcmc->MultiplyPoint(frame.DirMC, frame.DirMC);
+  for (int c = 0; c < 3; ++c)
+  {
+    frame.EyeMC[c] /= frame.EyeMC[3];
+  }
+  return true;
+}
+
+// Orders the cells back to front (in re-centred model coordinates); the same
+// view of the same mesh (a re-render, a transfer function edit) keeps the order.
+void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& frame)
+{
+  const double* eye = frame.EyeMC;
+  const double* dir = frame.DirMC;
+  const bool perspective = frame.Perspective;
+  const size_t ncells = this->Tets.size() / 4;
+  const std::array<double, 10> orderKey = { eye[0], eye[1], eye[2], dir[0], dir[1], dir[2],
+    static_cast<double>(perspective), static_cast<double>(self->DepthSortMode),
+    static_cast<double>(this->GeometryTime), static_cast<double>(self->GeometryUploadCount) };
+  if (orderKey == this->OrderKey && this->Order.size() == ncells)
+  {
+    return;
+  }
+  if (self->DepthSortMode == Mapper::TOPOLOGICAL)
+  {
+    if (this->Neighbors.size() != this->Tets.size())
+    {
+      ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors);
+    }
+    this->Sorter.SortPower(this->Spheres.data(), this->Centroids.data(), ncells, eye, dir,
+      perspective, this->PowerOrder);
+    self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Planes.data(),
+      this->Neighbors.data(), ncells, eye, dir, perspective, this->PowerOrder, this->Order));
+  }
+  else if (self->DepthSortMode == Mapper::POWER_DISTANCE)
+  {
+    self->LastSortCycles = 0;
+    this->Sorter.SortPower(
+      this->Spheres.data(), this->Centroids.data(), ncells, eye, dir, perspective, this->Order);
+  }
+  else
+  {
+    self->LastSortCycles = 0;
+    this->Sorter.Sort(this->Centroids.data(), ncells, eye, dir, perspective, this->Order);
+  }
+  if (orderKey != this->OrderKey)
+  {
+    this->OrderKey = orderKey;
+    this->PiecesKey = NoKey<2>();
+    ++self->SortCount;
+  }
+}
+
+// What is drawn: the cells, split into pieces between nodes where nodes cut them.
+void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame& frame)
+{
+  frame.Split = self->SplitAtTransferFunctionNodes && this->NeedsSplit &&
+    self->IntegrationMode != Mapper::AVERAGE && !this->CellData;
+  const std::array<double, 2> piecesKey = { static_cast<double>(frame.Split),
+    static_cast<double>(self->TransferFunctionUploadCount) };
+  if (piecesKey == this->PiecesKey)
+  {
+    return;
+  }
+  ppi::OrderPieces(this->Order, this->CellNodes.data(), frame.Split, this->NodePositions,
+    this->Planes.data(), this->Points.data(), this->Tets.data(), frame.EyeMC, frame.DirMC,
+    frame.Perspective, this->Pieces);
+  this->PieceTB.Upload(this->Pieces, GL_RG32UI);
+  this->PiecesKey = piecesKey;
+}
+
+size_t vtkPartialPreIntegrationMapper::Internals::CPUMemoryBytes() const
+{
+  size_t bytes = this->Sorter.MemoryBytes();
+  for (const std::vector<float>* v : { &this->Points, &this->CellScalars, &this->Centroids,
+         &this->Planes, &this->NodePositions, &this->NodeValues })
+  {
+    bytes += 4 * v->capacity();
+  }
+  for (const std::vector<uint32_t>* v : { &this->Tets, &this->PowerOrder, &this->Order,
+         &this->CellNodes, &this->Pieces, &this->PointNodes })
+  {
+    bytes += 4 * v->capacity();
+  }
+  bytes += 4 * this->Neighbors.capacity() + 8 * this->Spheres.capacity() +
+    sizeof(vtkIdType) * this->CellIds.capacity();
+  return bytes;
+}
