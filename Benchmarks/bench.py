@@ -234,6 +234,32 @@ def gl_renderer_string():
 
 
 # ---------------------------------------------------------------- measurement
+TIE_PIXELS = 1 / 128.0  # a cell's footprint edge this close to a pixel centre: a rasterisation tie
+
+
+def worst_pixels(img, exact, grid, camera):
+    """How many pixels are off by more than 1/1024 in float, and where the
+    worst one is: its position, error and whether a cell's footprint edge
+    passes within TIE_PIXELS of its centre (the rasteriser and the exact
+    intersection may then disagree on that cell); also the worst error over
+    the pixels that are no such tie (of the 50 worst)."""
+    d = np.abs(img.astype(np.float64) - exact).max(axis=2)
+    over = int((d > 1 / 1024.0).sum())
+    order = np.argsort(d.ravel())[::-1][:50]
+    h, w = d.shape
+    pixels = [divmod(int(k), w) for k in order if d.ravel()[k] > 1 / 1024.0]
+    dist = S.footprint_edge_distance(grid, camera, w, h, pixels) if pixels else []
+    j, i = divmod(int(order[0]), w)
+    worst = {"x": i, "y": j, "error": float(d[j, i]),
+             "footprint_edge_px": dist[0] if dist else None,
+             "kind": ("rasterisation tie (cell edge within 1/128 px)" if dist and dist[0] < TIE_PIXELS
+                      else "interior" if exact[j, i, 3] > 0 else "outside the exact footprint")}
+    untied = [float(d[p]) for p, e in zip(pixels, dist) if e >= TIE_PIXELS]
+    if not untied:  # every pixel over the bound (of the 50 worst) is a tie
+        untied = [float(d[d <= 1 / 1024.0].max(initial=0.0)) if over <= len(pixels) else float(d[pixels[-1]])]
+    return {"pixels_over_1_1024": over, "worst_pixel": worst, "max_without_ties": max(untied)}
+
+
 def measure_scene(name, grid, prop, view, size, renderers, frames, outdir):
     w = h = size
     print("\n== %s: %d tetrahedra, %dx%d" % (name, grid.GetNumberOfCells(), w, h), flush=True)
@@ -264,14 +290,19 @@ def measure_scene(name, grid, prop, view, size, renderers, frames, outdir):
                "frames": frames if not heavy else 2, "error_8bit_rgb": err}
         if rname.startswith("ours"):
             if options.get("sample_distance", 1) == 1:  # a coarser float image has another size
-                row["error_float_rgba"] = S.errors(sc.float_image(), exact)
+                img = sc.float_image()
+                row["error_float_rgba"] = S.errors(img, exact)
+                row["error_float_rgba"].update(worst_pixels(img, exact, grid, view_camera))
             row["gpu_bytes"] = int(sc.mapper.GetGPUMemoryBytes())
             row["split_used"] = bool(sc.mapper.GetLastRenderSplit())
         rows.append(row)
         images[rname] = rgb.astype(np.float64) / 255.0
         print("   %-40s first %7.3f s  median %7.3f s  max %.4f  rms %.5f  >1/255 %5.1f%%%s" % (
             rname, first, median, err["max"], err["rms"], 100 * err["over_1_255"],
-            ("  float max %.5f" % row["error_float_rgba"]["max"]) if "error_float_rgba" in row else ""),
+            ("  float max %.5f, %d px > 1/1024, worst (%d, %d) %s" % (
+                row["error_float_rgba"]["max"], row["error_float_rgba"]["pixels_over_1_1024"],
+                row["error_float_rgba"]["worst_pixel"]["x"], row["error_float_rgba"]["worst_pixel"]["y"],
+                row["error_float_rgba"]["worst_pixel"]["kind"])) if "error_float_rgba" in row else ""),
             flush=True)
     # exact | ours | VTK's PT | |ours - exact| x 10
     panels = [images["exact"], images.get("ours partial pre-integration", images["exact"]),
@@ -415,15 +446,21 @@ def markdown(results):
     for scene in results["scenes"]:
         lines += ["## %s (%d tetrahedra, %dx%d; exact reference %.1f s)" % (
             scene["name"], scene["tets"], scene["size"][0], scene["size"][1], scene["exact_seconds"]), "",
-            "| renderer | first (s) | median (s) | max error | RMS error | > 1/255 | our float max | GPU MiB |",
-            "|---|---|---|---|---|---|---|---|"]
+            "| renderer | first (s) | median (s) | max error | RMS error | > 1/255 | our float max | "
+            "px > 1/1024 | worst pixel (x, y): what | float max without ties | GPU MiB |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in scene["renderers"]:
             e = r["error_8bit_rgb"]
-            fl = "%.5f" % r["error_float_rgba"]["max"] if "error_float_rgba" in r else "-"
+            f = r.get("error_float_rgba", {})
+            fl = "%.5f" % f["max"] if f else "-"
+            over = str(f["pixels_over_1_1024"]) if "pixels_over_1_1024" in f else "-"
+            worst = "(%d, %d): %s" % (f["worst_pixel"]["x"], f["worst_pixel"]["y"], f["worst_pixel"]["kind"]) \
+                if "worst_pixel" in f else "-"
+            untied = "%.5f" % f["max_without_ties"] if "max_without_ties" in f else "-"
             mem = "%.1f" % (r["gpu_bytes"] / 2 ** 20) if "gpu_bytes" in r else "-"
-            lines.append("| %s | %.3f | %.3f | %.4f | %.5f | %.1f%% | %s | %s |" % (
+            lines.append("| %s | %.3f | %.3f | %.4f | %.5f | %.1f%% | %s | %s | %s | %s | %s |" % (
                 r["renderer"], r["first_frame_s"], r["median_frame_s"], e["max"], e["rms"],
-                100 * e["over_1_255"], fl, mem))
+                100 * e["over_1_255"], fl, over, worst, untied, mem))
         lines.append("")
     if results.get("scaling"):
         lines += ["## Frame time against the number of tetrahedra (wavelet, 1024x768)", "",
@@ -473,8 +510,8 @@ def quick_facts(results, checks):
             if r["renderer"].startswith("ours") and r["options"].get("mode") == "partial" and t and t >= 512 \
                     and r["options"].get("split", True) and r["options"].get("sort") is None \
                     and r["options"].get("sample_distance", 1) == 1:
-                checks.check(r["error_float_rgba"]["max"] <= 1 / 255.0,
-                             "%s: %s error %.4f <= 1/255" % (scene["name"], r["renderer"], r["error_float_rgba"]["max"]))
+                checks.check(r["error_float_rgba"]["max"] <= 1 / 1024.0,
+                             "%s: %s float error %.2e <= 1/1024" % (scene["name"], r["renderer"], r["error_float_rgba"]["max"]))
 
 
 def replot(out):

@@ -27,13 +27,14 @@ BOUND = 1 / 1024.0  # float, every pixel both cover that is not a tie
 EDGE = 1 / 128.0  # pixels: twice the sub-pixel precision (8 bits) of llvmpipe's and most GPUs' rasterisers
 
 
+
 def near_footprint_edges(grid, cam, pixels):
-    """For the pixels marked in `pixels`: whether an edge of some cell's
-    projected footprint (the 2-D convex hull of its corners) passes within
-    EDGE of the pixel centre."""
+    """Whether a cell's footprint edge passes within EDGE of each marked pixel."""
     near = np.zeros_like(pixels)
-    if not pixels.any():
-        return near
+    marked = list(zip(*np.nonzero(pixels)))
+    for (j, i), dist in zip(marked, S.footprint_edge_distance(grid, cam, W, H, marked) if marked else []):
+        near[j, i] = dist < EDGE
+    return near
     m = cam.GetCompositeProjectionTransformMatrix(W / float(H), -1, 1)
     M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
     pts = S.vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)

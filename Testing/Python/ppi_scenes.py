@@ -256,3 +256,42 @@ def nonconvex_mesh(n_points=2000, seed=7):
     out = vtk.vtkUnstructuredGrid()
     out.DeepCopy(extract.GetOutput())
     return out
+
+
+def footprint_edge_distance(grid, camera, width, height, pixels):
+    """For each (row, column) in `pixels`: the distance in pixels from the pixel
+    centre to the nearest edge of some cell's projected footprint (the 2-D
+    convex hull of its corners), for the image the reference renders with
+    `camera` at width x height. Where it is below the rasteriser's sub-pixel
+    precision the GPU and the exact reference may disagree on whether the
+    ray meets that cell (a rasterisation tie)."""
+    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
+    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+    pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    h = np.c_[pts, np.ones(len(pts))] @ M.T
+    xy = (h[:, :2] / h[:, 3:4] + 1.0) * 0.5 * np.array([width, height]) - 0.5
+    conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray())
+    offsets = vtk_to_numpy(grid.GetCells().GetOffsetsArray())
+    tets = conn.reshape(-1, 4) if len(offsets) - 1 == len(conn) // 4 else None
+    if tets is None:
+        raise ValueError("footprint_edge_distance: tetrahedra only")
+    q = xy[tets]  # cells x 4 corners x 2
+    starts, ends = [], []
+    for a in range(4):
+        for b in range(a + 1, 4):
+            c, d = [k for k in range(4) if k not in (a, b)]
+            e = q[:, b] - q[:, a]
+            side_c = e[:, 0] * (q[:, c, 1] - q[:, a, 1]) - e[:, 1] * (q[:, c, 0] - q[:, a, 0])
+            side_d = e[:, 0] * (q[:, d, 1] - q[:, a, 1]) - e[:, 1] * (q[:, d, 0] - q[:, a, 0])
+            hull = side_c * side_d >= 0  # both other corners on one side: a footprint edge
+            starts.append(q[hull, a])
+            ends.append(q[hull, b])
+    a = np.concatenate(starts)
+    e = np.concatenate(ends) - a
+    ee = np.maximum((e * e).sum(axis=1), 1e-300)
+    out = []
+    for j, i in pixels:
+        p = np.array([i, j], float)
+        t = np.clip(((p - a) * e).sum(axis=1) / ee, 0.0, 1.0)
+        out.append(float(np.sqrt((((a + t[:, None] * e) - p) ** 2).sum(axis=1)).min()))
+    return out
