@@ -10,7 +10,7 @@ against frame time) and OUT/<scene>.png (exact | ours | VTK's | difference).
 fact that must always hold fails (never a timing):
   * partial pre-integration's error is below the Average mode's on the
     extreme scenes;
-  * partial pre-integration is within 1/255 of exact on every built-in scene
+  * partial pre-integration is within 1/1024 of exact (float) on every built-in scene
     with a Psi table of at least 512.
 """
 import argparse
