@@ -18,7 +18,8 @@ foreach (name IN ITEMS
     TestVisibilityOrderReused TestTimeSeriesOneMapper TestChangesPickedUp
     TestSeveralVolumesInOneRenderer TestTranslucentSurfaceNotCut TestCameraInside
     TestInteractiveImageSampleDistance TestImageSampleDistanceSettings
-    TestInteractiveOpaqueGeometry TestFacePlaneRays TestScalarOffset TestVectorComponents)
+    TestInteractiveOpaqueGeometry TestFacePlaneRays TestScalarOffset TestVectorComponents
+    TestManyLayers)
   ppi_add_python_test(${name} ${name}.py)
 endforeach ()
 # make bench-quick: the facts that must always hold (never timings)
