@@ -106,15 +106,52 @@ if (PPI_WITH_PARAVIEW)
     PROVIDES_PLUGINS        ppi_plugins
     ENABLE_BY_DEFAULT       ON
     HIDE_PLUGINS_FROM_CACHE ON)
+  # Installed where Debian's ParaView keeps its plugins (multiarch libdir):
+  # <libdir>/paraview-5.11/plugins/PartialPreIntegration/, with the two VTK
+  # modules it needs beside it (RUNPATH $ORIGIN), as component "plugin"
+  # (make package: a .deb of that component).
+  if (CMAKE_LIBRARY_ARCHITECTURE)
+    set(ppi_plugin_libdir "lib/${CMAKE_LIBRARY_ARCHITECTURE}")
+  else ()
+    set(ppi_plugin_libdir "${CMAKE_INSTALL_LIBDIR}")
+  endif ()
+  set(ppi_plugin_install_dir "${ppi_plugin_libdir}/${PARAVIEW_PLUGIN_SUBDIR}/PartialPreIntegration")
   paraview_plugin_build(
     RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
-    LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_DESTINATION  "${ppi_plugin_libdir}"
     LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+    PLUGINS_COMPONENT    plugin
     PLUGINS              ${ppi_plugins})
+  install(TARGETS vtkPartialPreIntegration vtkPartialPreIntegrationParaView
+    LIBRARY DESTINATION "${ppi_plugin_install_dir}" COMPONENT plugin NAMELINK_SKIP)
+  set_target_properties(vtkPartialPreIntegration vtkPartialPreIntegrationParaView PartialPreIntegration
+    PROPERTIES INSTALL_RPATH "$ORIGIN")
   # Where the plugin's .so is written (build/env.sh's PV_PLUGIN_PATH, the tests):
   # ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/<subdir>/<plugin>/<plugin>.so
   set(PPI_PLUGIN_DIR
     "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/${PARAVIEW_PLUGIN_SUBDIR}/PartialPreIntegration")
+endif ()
+
+# make package: paraview-partialpreintegration_<version>_<arch>.deb with the
+# plugin component (Debian 12's ParaView 5.11).
+if (PPI_WITH_PARAVIEW)
+  set(CPACK_GENERATOR "DEB")
+  set(CPACK_PACKAGE_NAME "paraview-partialpreintegration")
+  set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Partial pre-integration volume representation for ParaView (tetrahedral grids)")
+  set(CPACK_PACKAGE_CONTACT "The Partial Pre-Integration authors <noreply@localhost>")
+  set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
+  set(CPACK_DEB_COMPONENT_INSTALL ON)
+  set(CPACK_COMPONENTS_ALL plugin)
+  set(CPACK_DEBIAN_PLUGIN_PACKAGE_NAME "paraview-partialpreintegration")
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+  # Depends: what dpkg-shlibdeps finds (paraview at the exact upstream version
+  # it was built against, GLEW, the C++ runtime)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+  include(CPack)
 endif ()
 
 # ppi-render, the command-line renderer.

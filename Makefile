@@ -2,6 +2,7 @@
 #   make demo   install what is missing, build, render the default scene, print figures
 #   make test   install what is missing, build, run every test
 #   make bench  the full benchmark (build/bench/results.json, results.md, plots)
+#   make package  build/paraview-partialpreintegration_<version>_amd64.deb (the ParaView plugin)
 #   make pack   ppi-render and the libraries a machine without ParaView needs (README, "Headless")
 BUILD      ?= build
 PYTHON     := /usr/bin/python3
@@ -9,11 +10,12 @@ CMAKE_ARGS ?=
 XVFB       := xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 APT_PACKAGES := paraview paraview-dev python3-paraview mpi-default-dev libutfcpp-dev \
   libglew-dev liblz4-dev libdouble-conversion-dev libtiff-dev libglm-dev libosmesa6-dev \
-  libegl-dev libgl1-mesa-dri xvfb xauth cmake ninja-build g++ python3-numpy python3-matplotlib
+  libegl-dev libgl1-mesa-dri xvfb xauth cmake ninja-build g++ python3-numpy python3-matplotlib \
+  dpkg-dev clang-format
 PPI_DATA   ?= $(CURDIR)/../shared/data
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test test-sanitize demo bench bench-quick bench-paraview clean pack pack-check
+.PHONY: all deps build test test-sanitize demo bench bench-quick bench-paraview clean pack pack-check package format
 
 all: build
 
@@ -69,6 +71,14 @@ pack-check: pack
 
 clean:
 	rm -rf $(BUILD)
+
+# the ParaView plugin as a Debian package (docs/paraview.md, "Debian package")
+package: build
+	cd $(BUILD) && cpack -G DEB
+
+# VTK's .clang-format on every C++ source
+format: deps
+	git ls-files '*.cxx' '*.h' | xargs clang-format -i
 
 # still and interactive (LOD) frame times in ParaView (needs ../shared/data for Blunt Fin)
 bench-paraview: build

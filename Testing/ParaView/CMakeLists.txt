@@ -62,3 +62,11 @@ endforeach ()
 # reads the opaque depth), as with the stock Volume representation.
 ppi_add_paraview_test(TestParaViewOpaqueGeometry "${PPI_PVPYTHON}" TestParaViewOpaqueGeometry.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+
+# make package: the .deb, unpacked into a temporary root, works with no build tree
+find_program(PPI_DPKG_DEB dpkg-deb)
+if (PPI_DPKG_DEB)
+  ppi_add_paraview_test(TestDebianPackage "${Python3_EXECUTABLE}" TestDebianPackage.py
+    "${CMAKE_BINARY_DIR}" "${ppi_pv_temp}" "${PPI_PVPYTHON}" "${ppi_pv_baselines}/TestParaViewImage.png")
+  set_tests_properties(TestDebianPackage PROPERTIES TIMEOUT 400)
+endif ()

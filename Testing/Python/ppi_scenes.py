@@ -9,8 +9,11 @@ import numpy as np
 import vtk
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from partialpreintegration import (vtkPartialPreIntegrationMapper,
-                                   vtkPartialPreIntegrationReference)
+try:
+    from partialpreintegration import (vtkPartialPreIntegrationMapper,
+                                       vtkPartialPreIntegrationReference)
+except ImportError:  # pvpython with the installed plugin only (no Python package)
+    vtkPartialPreIntegrationMapper = vtkPartialPreIntegrationReference = None
 
 # Strict image comparison (vtkImageDifference with no per-pixel threshold, no
 # shifts, no averaging); VTK's defaults pass flipped and other mappers' images.
