@@ -5,6 +5,7 @@ find_program(PPI_PVPYTHON pvpython REQUIRED)
 find_program(PPI_PVBATCH pvbatch REQUIRED)
 find_program(PPI_PARAVIEW paraview)
 find_program(PPI_MPIEXEC NAMES mpiexec mpirun)
+find_program(PPI_PVSERVER pvserver)
 
 set(ppi_pv_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 set(ppi_pv_temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -18,6 +19,7 @@ set(ppi_pv_env
   "PPI_PVBATCH=${PPI_PVBATCH}"
   "PPI_PARAVIEW=${PPI_PARAVIEW}"
   "PPI_MPIEXEC=${PPI_MPIEXEC}"
+  "PPI_PVSERVER=${PPI_PVSERVER}"
   "PPI_PLUGIN=$<TARGET_FILE:PartialPreIntegration>")
 
 # ppi_add_paraview_test(NAME RUNNER SCRIPT ARGS...): RUNNER is pvpython or
@@ -38,6 +40,10 @@ ppi_add_paraview_test(TestParaViewSettings "${PPI_PVPYTHON}" TestParaViewSetting
 if (PPI_MPIEXEC)
   ppi_add_paraview_test(TestParaViewMPI "${Python3_EXECUTABLE}" TestParaViewMPI.py "${ppi_pv_temp}")
   set_tests_properties(TestParaViewMPI PROPERTIES PROCESSORS 2)
+  # four ranks (oversubscribed on small machines), the stock Volume representation in the same run
+  ppi_add_paraview_test(TestParaViewMPI4 "${Python3_EXECUTABLE}" TestParaViewMPI.py "${ppi_pv_temp}"
+    4 --with-volume)
+  set_tests_properties(TestParaViewMPI4 PROPERTIES PROCESSORS 2 TIMEOUT 300)
 endif ()
 
 if (PPI_PARAVIEW)
@@ -69,4 +75,11 @@ if (PPI_DPKG_DEB)
   ppi_add_paraview_test(TestDebianPackage "${Python3_EXECUTABLE}" TestDebianPackage.py
     "${CMAKE_BINARY_DIR}" "${ppi_pv_temp}" "${PPI_PVPYTHON}" "${ppi_pv_baselines}/TestParaViewImage.png")
   set_tests_properties(TestDebianPackage PROPERTIES TIMEOUT 400)
+endif ()
+
+# client-server: pvserver on 127.0.0.1 and pvpython connected to it
+if (PPI_PVSERVER)
+  ppi_add_paraview_test(TestParaViewClientServer "${Python3_EXECUTABLE}" TestParaViewClientServer.py
+    "${ppi_pv_temp}")
+  set_tests_properties(TestParaViewClientServer PROPERTIES TIMEOUT 400)
 endif ()

@@ -1,13 +1,17 @@
-"""Two MPI ranks: `mpiexec -np 2 pvbatch --symmetric` renders the default scene
-with the "Partial Pre-Integration" representation like serial pvbatch does.
+"""RANKS MPI ranks (default 2, oversubscribed if need be): `mpiexec -np RANKS
+pvbatch --symmetric` renders the default scene with the "Partial
+Pre-Integration" representation like serial pvbatch does. With --with-volume
+the stock "Volume" representation is measured in the same run, on the same
+transfer function, and its figures printed beside ours.
 
-Both ranks must draw part of the mesh (the cells add up to the whole), and the
-2-rank image must match the serial one within the tolerance below. ParaView
+Every rank must draw part of the mesh (the cells add up to the whole), and the
+parallel image must match the serial one within the tolerance below. ParaView
 composites the ranks' images (IceT, ordered back to front because the
 representation asks the view for ordered compositing) in 8 bits per channel,
 so each compositing step may round by one level; an image composited in the
 wrong order, or missing a rank, is off by tens of levels.
-Usage: /usr/bin/python3 TestParaViewMPI.py TEMPDIR   (environment: see CMakeLists.txt)"""
+Usage: /usr/bin/python3 TestParaViewMPI.py TEMPDIR [RANKS] [--with-volume]
+(environment: see CMakeLists.txt)"""
 import os
 import re
 import subprocess
@@ -35,7 +39,7 @@ def run(command, out):
         os.remove(out)
     p = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                        timeout=300)
-    ranks = [int(c) for c in re.findall(r"rank \d+ of \d+: cells (\d+) errors 0", p.stdout)]
+    ranks = [int(c) for c in re.findall(r"rank \d+ of \d+: cells (-?\d+) errors 0", p.stdout)]
     check(p.returncode == 0 and os.path.exists(out),
           "%s exited with %d" % (" ".join(command[:6]), p.returncode))
     if p.returncode != 0:
@@ -61,19 +65,30 @@ def close(stats):
     return stats[0] <= MAX_LEVELS and stats[1] <= MEAN_LEVELS and stats[2] <= SHARE_OVER_2
 
 
-serial_png = os.path.join(temp, "TestParaViewMPI-serial.png")
-mpi_png = os.path.join(temp, "TestParaViewMPI-2ranks.png")
-serial = run([env["PPI_PVBATCH"], script, env["PPI_PLUGIN"], serial_png], serial_png)
-mpi = run([env["PPI_MPIEXEC"], "--allow-run-as-root", "--oversubscribe", "-np", "2",
-           env["PPI_PVBATCH"], "--symmetric", script, env["PPI_PLUGIN"], mpi_png], mpi_png)
+ranks = int(sys.argv[2]) if len(sys.argv) > 2 else 2
+with_volume = "--with-volume" in sys.argv
+
+
+def render(representation, n_ranks):
+    tag = representation.replace(" ", "")
+    serial_png = os.path.join(temp, "TestParaViewMPI-%s-serial.png" % tag)
+    mpi_png = os.path.join(temp, "TestParaViewMPI-%s-%dranks.png" % (tag, n_ranks))
+    args = [script, env["PPI_PLUGIN"], None, "21", representation]
+    serial = run([env["PPI_PVBATCH"]] + args[:2] + [serial_png] + args[3:], serial_png)
+    mpi = run([env["PPI_MPIEXEC"], "--allow-run-as-root", "--oversubscribe", "-np", str(n_ranks),
+               env["PPI_PVBATCH"], "--symmetric"] + args[:2] + [mpi_png] + args[3:], mpi_png)
+    return serial, mpi, serial_png, mpi_png
+
+
+serial, mpi, serial_png, mpi_png = render("Partial Pre-Integration", ranks)
 check(serial == [CELLS], "serial: cells drawn %s" % serial)
-check(len(mpi) == 2 and min(mpi) > 0 and sum(mpi) == CELLS,
-      "2 ranks: cells drawn per rank %s (sum %d of %d)" % (mpi, sum(mpi), CELLS))
+check(len(mpi) == ranks and min(mpi) > 0 and sum(mpi) == CELLS,
+      "%d ranks: cells drawn per rank %s (sum %d of %d)" % (ranks, mpi, sum(mpi), CELLS))
 if not checks.failures:
     a, b = load(serial_png), load(mpi_png)
     stats = difference(a, b)
-    check(close(stats), "2 ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off by > 2 "
-          "(tolerance %d, %.2f, %.0f%%)" % (stats[0], stats[1], 100 * stats[2], MAX_LEVELS,
+    check(close(stats), "%d ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off by > 2 "
+          "(tolerance %d, %.2f, %.0f%%)" % (ranks, stats[0], stats[1], 100 * stats[2], MAX_LEVELS,
                                             MEAN_LEVELS, 100 * SHARE_OVER_2))
     reader = S.vtk.vtkPNGReader()
     reader.SetFileName(mpi_png)
@@ -83,4 +98,11 @@ if not checks.failures:
     flipped = difference(a, a[::-1])
     check(not close(flipped), "the tolerance rejects the flipped serial image (max %d, mean %.2f)"
           % (flipped[0], flipped[1]))
+if with_volume:
+    vs, vm, vs_png, vm_png = render("Volume", ranks)
+    check(len(vm) == ranks, "stock Volume: %d ranks rendered" % len(vm))
+    if len(vm) == ranks:
+        vstats = difference(load(vs_png), load(vm_png))
+        print("info: stock Volume, %d ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off "
+              "by > 2" % (ranks, vstats[0], vstats[1], 100 * vstats[2]))
 sys.exit(checks.finish())

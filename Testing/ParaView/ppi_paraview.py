@@ -119,27 +119,28 @@ def set_transfer_function(array="RTData", unit_distance=1.0, display=None):
     return lut, pwf
 
 
-def show(source, v, array=("POINTS", "RTData")):
-    """Shows `source` in `v` with the new representation and the tests' transfer function."""
+def show(source, v, array=("POINTS", "RTData"), representation=REPRESENTATION):
+    """Shows `source` in `v` with the new representation (or `representation`)
+    and the tests' transfer function."""
     display = Show(source, v)
     ColorBy(display, array)
-    if REPRESENTATION not in display.Representation.Available:
+    if representation not in display.Representation.Available:
         raise RuntimeError("%r is not offered for %s (offered: %s)" % (
-            REPRESENTATION, source.GetXMLName(), display.Representation.Available))
-    display.SetRepresentationType(REPRESENTATION)
-    if display.Representation != REPRESENTATION:
-        raise RuntimeError("SetRepresentationType(%r) gave %r" % (REPRESENTATION,
+            representation, source.GetXMLName(), display.Representation.Available))
+    display.SetRepresentationType(representation)
+    if display.Representation != representation:
+        raise RuntimeError("SetRepresentationType(%r) gave %r" % (representation,
                                                                   display.Representation))
     set_transfer_function(array[1], display=display)
     set_camera(v)
     return display
 
 
-def wavelet_scene(n=21, size=None):
+def wavelet_scene(n=21, size=None, representation=None):
     """The default scene in a new view: (view, source, display)."""
     v = view(size)
     source = Tetrahedralize(Input=wavelet(n))
-    return v, source, show(source, v)
+    return v, source, show(source, v, representation=representation or REPRESENTATION)
 
 
 def vtk_representation(display):
