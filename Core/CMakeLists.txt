@@ -1,6 +1,7 @@
 # VTK-free maths core: Psi, the exact segment integral, the table, the exact
 # reference renderer and the depth sort.
 add_library(PPICore STATIC
+  ppiIsosurface.cxx
   ppiPsi.cxx
   ppiReference.cxx
   ppiTransferFunction.cxx

@@ -10,15 +10,16 @@
 
 namespace ppi
 {
-void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4])
+void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4],
+  const Isosurfaces* surfaces, const double gradient[3], const double toEye[3])
 {
   if (!(D > 0) || rgba[3] >= 1.0)
   {
     return;
   }
-  // piece boundaries in segment parameter lambda in [0, 1]
-  double cuts[2] = { 0.0, 1.0 };
-  std::vector<double> lambdas;
+  // piece boundaries in segment parameter lambda in [0, 1]; an isosurface's
+  // boundary carries its index (the layer composited there), a node's -1
+  std::vector<std::pair<double, int>> cuts = { { 0.0, -1 }, { 1.0, -1 } };
   if (sF != sB)
   {
     const double lo = std::min(sF, sB), hi = std::max(sF, sB);
@@ -26,30 +27,56 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
     {
       if (node > lo && node < hi)
       {
-        lambdas.push_back((node - sF) / (sB - sF));
+        cuts.emplace_back((node - sF) / (sB - sF), -1);
+      }
+    }
+    for (size_t i = 0; surfaces && i < surfaces->Values.size(); ++i)
+    {
+      const double value = surfaces->Values[i];
+      if (value > lo && value < hi)
+      {
+        cuts.emplace_back((value - sF) / (sB - sF), static_cast<int>(i));
       }
     }
   }
-  lambdas.insert(lambdas.begin(), cuts[0]);
-  lambdas.push_back(cuts[1]);
-  std::sort(lambdas.begin(), lambdas.end());
+  std::sort(cuts.begin(), cuts.end());
+  const bool volume = !surfaces || !surfaces->SurfacesOnly;
   double s0 = sF;
-  for (size_t k = 1; k < lambdas.size(); ++k)
+  for (size_t k = 1; k < cuts.size(); ++k)
   {
-    const double s1 = k + 1 == lambdas.size() ? sB : sF + lambdas[k] * (sB - sF);
-    // both ends by the line of the interval the piece lies in (its middle's)
-    const size_t j = tf.Interval(0.5 * (s0 + s1));
-    const std::array<double, 4> front = tf.EvaluateIn(j, s0);
-    const std::array<double, 4> back = tf.EvaluateIn(j, s1);
-    const double len = D * (lambdas[k] - lambdas[k - 1]);
-    const double transparency = 1.0 - rgba[3];
-    Segment seg{ 0, 0 };
-    for (int c = 0; c < 3; ++c)
+    const double s1 = k + 1 == cuts.size() ? sB : sF + cuts[k].first * (sB - sF);
+    if (volume)
     {
-      seg = IntegrateSegment(front[3], back[3], len, front[c], back[c]);
-      rgba[c] += transparency * seg.Color;
+      // both ends by the line of the interval the piece lies in (its middle's)
+      const size_t j = tf.Interval(0.5 * (s0 + s1));
+      const std::array<double, 4> front = tf.EvaluateIn(j, s0);
+      const std::array<double, 4> back = tf.EvaluateIn(j, s1);
+      const double len = D * (cuts[k].first - cuts[k - 1].first);
+      const double transparency = 1.0 - rgba[3];
+      Segment seg{ 0, 0 };
+      for (int c = 0; c < 3; ++c)
+      {
+        seg = IntegrateSegment(front[3], back[3], len, front[c], back[c]);
+        rgba[c] += transparency * seg.Color;
+      }
+      rgba[3] += transparency * seg.Alpha;
     }
-    rgba[3] += transparency * seg.Alpha;
+    if (cuts[k].second >= 0)
+    {
+      // the surface layer where the piece ends
+      const std::array<double, 4>& surface = surfaces->Colours[cuts[k].second];
+      std::array<double, 3> rgb = { { surface[0], surface[1], surface[2] } };
+      if (surfaces->Lighting.Enabled && gradient && toEye)
+      {
+        rgb = ShadeSurface(surfaces->Lighting, rgb, gradient, toEye);
+      }
+      const double transparency = 1.0 - rgba[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        rgba[c] += transparency * surface[3] * rgb[c];
+      }
+      rgba[3] += transparency * surface[3];
+    }
     s0 = s1;
   }
 }
@@ -60,6 +87,7 @@ struct Hit
 {
   int64_t Pixel;
   double TIn, TOut, SIn, SOut;
+  int64_t Tet;
   bool operator<(const Hit& o) const
   {
     return this->Pixel != o.Pixel ? this->Pixel < o.Pixel : this->TIn < o.TIn;
@@ -125,7 +153,7 @@ void Transform(const double m[16], const double p[4], double out[4])
 }
 
 void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
-  std::vector<float>& rgba, int threads)
+  std::vector<float>& rgba, int threads, const Isosurfaces* surfaces)
 {
   const int W = view.Width, H = view.Height;
   rgba.assign(static_cast<size_t>(W) * H * 4, 0.0f);
@@ -330,7 +358,7 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
                 sOut += s * (A[q] + tout * B[q]);
               }
             }
-            hits.push_back({ static_cast<int64_t>(j) * W + i, tin, tout, sIn, sOut });
+            hits.push_back({ static_cast<int64_t>(j) * W + i, tin, tout, sIn, sOut, t });
           }
         }
       }
@@ -344,17 +372,33 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
         double nw[4], fw[4];
         Transform(clipToWorld, n4, nw);
         Transform(clipToWorld, f4, fw);
-        double len = 0;
+        double len = 0, toEye[3];
         for (int c = 0; c < 3; ++c)
         {
-          const double dc = fw[c] / fw[3] - nw[c] / nw[3];
-          len += dc * dc;
+          toEye[c] = nw[c] / nw[3] - fw[c] / fw[3];
+          len += toEye[c] * toEye[c];
         }
         len = std::sqrt(len);
+        for (double& c : toEye)
+        {
+          c /= len;
+        }
         double acc[4] = { 0, 0, 0, 0 };
         for (; h < hits.size() && hits[h].Pixel == pixel; ++h)
         {
-          CompositeSegment(tf, hits[h].SIn, hits[h].SOut, (hits[h].TOut - hits[h].TIn) * len, acc);
+          // the cell's scalar gradient: the normal of its isosurfaces
+          double gradient[3] = { 0, 0, 0 };
+          const int64_t t = hits[h].Tet;
+          for (int q = 0; q < 4 && surfaces && !mesh.CellScalars; ++q)
+          {
+            const double s = mesh.Scalars[mesh.Tets[4 * t + q]];
+            for (int c = 0; c < 3; ++c)
+            {
+              gradient[c] += s * planes[t][4 * q + c];
+            }
+          }
+          CompositeSegment(tf, hits[h].SIn, hits[h].SOut, (hits[h].TOut - hits[h].TIn) * len, acc,
+            surfaces, gradient, toEye);
         }
         for (int c = 0; c < 4; ++c)
         {

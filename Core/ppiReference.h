@@ -9,10 +9,14 @@
  * transfer-function node it crosses, each piece integrated in closed form
  * (ppi::IntegrateSegment), pieces and cells composited front to back. Cells
  * with a NaN or infinite scalar are skipped, as the GPU mapper skips them.
+ * Optional isosurfaces (ppi::Isosurfaces): where a segment's scalar crosses an
+ * iso value, that surface's layer is composited in depth order between the
+ * volume before and behind it.
  */
 #ifndef ppiReference_h
 #define ppiReference_h
 
+#include "ppiIsosurface.h"
 #include "ppiTransferFunction.h"
 
 #include <cstddef>
@@ -24,7 +28,13 @@ namespace ppi
 /// Composite the exact integral of one linear-scalar segment (scalar sF at the
 /// front, sB at the back, length D) behind what rgba already holds
 /// (premultiplied, front to back). Splits at every node of tf in (sF, sB).
-void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4]);
+/// With surfaces: also at every iso value strictly between sF and sB, where
+/// that surface's layer is composited (lit with the cell's scalar gradient
+/// and toEye, the unit direction from the segment towards the eye, when the
+/// surfaces' Lighting is enabled); SurfacesOnly composites the layers alone.
+void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4],
+  const Isosurfaces* surfaces = nullptr, const double gradient[3] = nullptr,
+  const double toEye[3] = nullptr);
 
 struct Mesh
 {
@@ -49,8 +59,10 @@ struct View
 
 /// Renders premultiplied RGBA (Width*Height*4 floats, row 0 at the bottom) over
 /// a transparent black background. threads <= 0: all hardware threads.
+/// surfaces (optional): isosurfaces of the point scalars, in the scalars'
+/// coordinates as tf's nodes, their lights' directions in world coordinates.
 void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
-  std::vector<float>& rgba, int threads = 0);
+  std::vector<float>& rgba, int threads = 0, const Isosurfaces* surfaces = nullptr);
 }
 
 #endif

@@ -2,8 +2,11 @@
 // rays through a small mesh, the emission-absorption integral evaluated by
 // composite Simpson quadrature on a fine grid (scalar from barycentric
 // interpolation at each sample, transfer function evaluated at the sample)
-// must match ppi::RenderExact's pixel.
+// must match ppi::RenderExact's pixel. The same with two lit isosurfaces
+// (a layer composited where the sampled scalar crosses each value, lit with
+// its cell's gradient) in the volume, and alone (surfaces only).
 #include "ppiReference.h"
+#include "ppiTetra.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,69 +88,130 @@ int main()
   const double m[16] = { 2, 0, 0, -1, 0, 2, 0, -1, 0, 0, -1, 0.5, 0, 0, 0, 1 }; // z in [-0.5, 1.5]
   std::copy(m, m + 16, view.WorldToClip);
   view.Width = view.Height = 7;
-  std::vector<float> image;
-  ppi::RenderExact(mesh, tf, view, image, 1);
+
+  // two isosurfaces, lit by two lights (the rays look down -z: towards the eye is +z)
+  ppi::Isosurfaces iso;
+  iso.Values = { 0.3517, 0.6183 }; // no ray meets one exactly on a face (rational grid)
+  iso.Colours = { { 0.9, 0.8, 0.1, 0.5 }, { 0.2, 0.6, 1.0, 0.35 } };
+  iso.Lighting.Enabled = true;
+  ppi::Light key, fill;
+  key.Direction = { 0.0, 0.0, -1.0 };
+  const double f = 1.0 / std::sqrt(3.0);
+  fill.Direction = { f, -f, -f };
+  fill.Colour = { 0.5, 0.45, 0.4 };
+  iso.Lighting.Lights = { key, fill };
+  const double toEye[3] = { 0, 0, 1 };
 
   int failures = 0;
-  double worst = 0;
-  for (int j = 0; j < view.Height; ++j)
+  for (int variant = 0; variant < 3; ++variant)
   {
-    for (int i = 0; i < view.Width; ++i)
+    const char* names[3] = { "volume", "volume and two lit isosurfaces", "isosurfaces only" };
+    const ppi::Isosurfaces* surfaces = variant == 0 ? nullptr : &iso;
+    iso.SurfacesOnly = variant == 2;
+    std::vector<float> image;
+    ppi::RenderExact(mesh, tf, view, image, 1, surfaces);
+    double worst = 0;
+    for (int j = 0; j < view.Height; ++j)
     {
-      const double x = (i + 0.5) / view.Width, y = (j + 0.5) / view.Height;
-      // ray from z = 1.5 (near) to z = -0.5 (far); integrate z from 1 down to 0
-      const int n = 200000;
-      const double h = 1.0 / n;
-      double opticalDepth = 0, color[3] = { 0, 0, 0 };
-      auto sample = [&](double z, double out[4]) {
-        const double p[3] = { x, y, z };
-        double b[4];
-        const int t = Locate(pts, tets, p, b);
-        double s = 0;
-        for (int k = 0; k < 4 && t >= 0; ++k)
+      for (int i = 0; i < view.Width; ++i)
+      {
+        const double x = (i + 0.5) / view.Width, y = (j + 0.5) / view.Height;
+        // ray from z = 1.5 (near) to z = -0.5 (far); integrate z from 1 down to 0
+        const int n = 200000;
+        const double h = 1.0 / n;
+        double opticalDepth = 0, color[3] = { 0, 0, 0 };
+        double layers = 1; // transmittance of the surface layers crossed so far
+        // tf (and the scalar, and its cell's gradient) at height z
+        auto sample = [&](double z, double out[4], double* scalar, double gradient[3]) {
+          const double p[3] = { x, y, z };
+          double b[4];
+          const int t = Locate(pts, tets, p, b);
+          double s = 0;
+          for (int k = 0; k < 4 && t >= 0; ++k)
+          {
+            s += b[k] * scalars[tets[4 * t + k]];
+          }
+          const std::array<double, 4> v = tf.Evaluate(s);
+          for (int c = 0; c < 4; ++c)
+          {
+            out[c] = t >= 0 && !iso.SurfacesOnly ? v[c] : 0;
+          }
+          *scalar = t >= 0 ? s : std::nan("");
+          gradient[0] = gradient[1] = gradient[2] = 0;
+          if (t >= 0)
+          {
+            double q[4][3], g[16];
+            for (int k = 0; k < 4; ++k)
+            {
+              for (int c = 0; c < 3; ++c)
+              {
+                q[k][c] = pts[3 * tets[4 * t + k] + c];
+              }
+            }
+            ppi::TetHalfSpaces(q, g);
+            for (int k = 0; k < 4; ++k)
+            {
+              for (int c = 0; c < 3; ++c)
+              {
+                gradient[c] += scalars[tets[4 * t + k]] * g[4 * k + c];
+              }
+            }
+          }
+        };
+        // midpoint rule for the optical depth, trapezoid for emission, on a fine grid
+        double prev[4], prevS, prevG[3];
+        sample(1.0, prev, &prevS, prevG);
+        for (int k = 1; k <= n; ++k)
         {
-          s += b[k] * scalars[tets[4 * t + k]];
+          double cur[4], curS, curG[3];
+          sample(1.0 - k * h, cur, &curS, curG);
+          const double tau = 0.5 * (prev[3] + cur[3]);
+          const double T0 = std::exp(-opticalDepth) * layers;
+          opticalDepth += tau * h;
+          const double T1 = std::exp(-opticalDepth) * layers;
+          for (int c = 0; c < 3; ++c)
+          {
+            color[c] += 0.5 * (prev[c] * prev[3] * T0 + cur[c] * cur[3] * T1) * h;
+          }
+          for (size_t v = 0; surfaces && v < iso.Values.size(); ++v)
+          {
+            const double a = prevS - iso.Values[v], b = curS - iso.Values[v];
+            if ((a >= 0) != (b >= 0)) // crossed between the samples: the layer at the crossing
+            {
+              const double Tc = 0.5 * (T0 + T1);
+              const std::array<double, 3> rgb = ppi::ShadeSurface(iso.Lighting,
+                { iso.Colours[v][0], iso.Colours[v][1], iso.Colours[v][2] }, prevG, toEye);
+              for (int c = 0; c < 3; ++c)
+              {
+                color[c] += Tc * iso.Colours[v][3] * rgb[c];
+              }
+              layers *= 1 - iso.Colours[v][3];
+            }
+          }
+          std::copy(cur, cur + 4, prev);
+          prevS = curS;
+          std::copy(curG, curG + 3, prevG);
         }
-        const std::array<double, 4> v = tf.Evaluate(s);
+        const double want[4] = { color[0], color[1], color[2],
+          1 - std::exp(-opticalDepth) * layers };
         for (int c = 0; c < 4; ++c)
         {
-          out[c] = t >= 0 ? v[c] : 0;
-        }
-      };
-      // midpoint rule for the optical depth, trapezoid for emission, on a fine grid
-      double prev[4];
-      sample(1.0, prev);
-      for (int k = 1; k <= n; ++k)
-      {
-        double cur[4];
-        sample(1.0 - k * h, cur);
-        const double tau = 0.5 * (prev[3] + cur[3]);
-        const double T0 = std::exp(-opticalDepth);
-        opticalDepth += tau * h;
-        const double T1 = std::exp(-opticalDepth);
-        for (int c = 0; c < 3; ++c)
-        {
-          color[c] += 0.5 * (prev[c] * prev[3] * T0 + cur[c] * cur[3] * T1) * h;
-        }
-        std::copy(cur, cur + 4, prev);
-      }
-      const double want[4] = { color[0], color[1], color[2], 1 - std::exp(-opticalDepth) };
-      for (int c = 0; c < 4; ++c)
-      {
-        const double got = image[4 * (j * view.Width + i) + c];
-        const double err = std::abs(got - want[c]);
-        worst = std::max(worst, err);
-        if (err > 2e-5)
-        {
-          std::printf("FAIL pixel (%d,%d) channel %d: reference %.9f quadrature %.9f\n", i, j, c, got,
-            want[c]);
-          ++failures;
+          const double got = image[4 * (j * view.Width + i) + c];
+          const double err = std::abs(got - want[c]);
+          worst = std::max(worst, err);
+          if (err > 2e-5)
+          {
+            std::printf("FAIL %s, pixel (%d,%d) channel %d: reference %.9f quadrature %.9f\n",
+              names[variant], i, j, c, got, want[c]);
+            ++failures;
+          }
         }
       }
     }
+    std::printf("%s: 49 rays through 5 tetrahedra: worst |reference - quadrature| = %.3g (bound "
+                "2e-5)\n",
+      names[variant], worst);
   }
-  std::printf("49 rays through 5 tetrahedra: worst |reference - quadrature| = %.3g (bound 2e-5)\n",
-    worst);
   std::printf("%d failures\n", failures);
   return failures == 0 ? 0 : 1;
 }
