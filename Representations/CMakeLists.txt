@@ -16,12 +16,14 @@ vtk_module_add_module(PartialPreIntegration::vtkPartialPreIntegration
     vtkPartialPreIntegrationMapper
     vtkPartialPreIntegrationReference
   SOURCES
+    ppiVTKIsosurfaces.cxx
     ppiVTKTransferFunction.cxx
     vtkPartialPreIntegrationMapperData.cxx
     vtkPartialPreIntegrationMapperInternals.cxx
     ${shader_sources}
   PRIVATE_HEADERS
     ppiGLTextureBuffer.h
+    ppiVTKIsosurfaces.h
     ppiVTKTransferFunction.h
     vtkPartialPreIntegrationMapperInternals.h)
 vtk_module_link(PartialPreIntegration::vtkPartialPreIntegration PRIVATE PPICore)

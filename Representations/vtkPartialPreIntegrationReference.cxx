@@ -1,6 +1,7 @@
 #include "vtkPartialPreIntegrationReference.h"
 
 #include "ppiReference.h"
+#include "ppiVTKIsosurfaces.h"
 #include "ppiVTKTransferFunction.h"
 
 #include "vtkCamera.h"
@@ -10,11 +11,14 @@
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkNew.h"
 #include "vtkFloatArray.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -27,6 +31,12 @@ vtkPartialPreIntegrationReference::~vtkPartialPreIntegrationReference()
 {
   this->SetArrayName(nullptr);
   this->SetOpaqueDepth(nullptr);
+  this->SetLights(nullptr);
+}
+
+void vtkPartialPreIntegrationReference::SetLights(vtkLightCollection* lights)
+{
+  vtkSetObjectBodyMacro(Lights, vtkLightCollection, lights);
 }
 
 void vtkPartialPreIntegrationReference::SetOpaqueDepth(vtkFloatArray* depth)
@@ -42,6 +52,10 @@ void vtkPartialPreIntegrationReference::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpaqueDepth: " << (this->OpaqueDepth ? "set" : "none") << "\n";
   os << indent << "AttenuationConvention: "
      << (this->AttenuationConvention == 0 ? "Linear" : "Logarithmic") << "\n";
+  os << indent << "IsosurfacesInVolume: " << this->IsosurfacesInVolume << "\n";
+  os << indent << "IsosurfaceOpacity: " << this->IsosurfaceOpacity << "\n";
+  os << indent << "BlendMode: " << this->BlendMode << "\n";
+  os << indent << "Lights: " << (this->Lights ? "set" : "a headlight") << "\n";
 }
 
 bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
@@ -187,8 +201,37 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
     }
     view.Depth = this->OpaqueDepth->GetPointer(0);
   }
+  // isosurfaces, as the mapper draws them (none for cell data: the scalar is
+  // constant in each cell)
+  ppi::Isosurfaces surfaces;
+  const bool surfacesOnly = this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  if ((this->IsosurfacesInVolume || surfacesOnly) && !cellData)
+  {
+    ppi::IsosurfacesFromProperty(property, this->IsosurfaceOpacity, range, frame, surfaces);
+    surfaces.SurfacesOnly = surfacesOnly;
+    if (surfaces.Lighting.Enabled)
+    {
+      if (this->Lights)
+      {
+        ppi::LightsFromCollection(this->Lights, nullptr, surfaces.Lighting.Lights);
+      }
+      else
+      {
+        ppi::Light headlight;
+        double d[3];
+        camera->GetDirectionOfProjection(d);
+        std::copy(d, d + 3, headlight.Direction.begin());
+        surfaces.Lighting.Lights.push_back(headlight);
+      }
+    }
+  }
+  else if (surfacesOnly)
+  {
+    surfaces.SurfacesOnly = true; // cell data: no surfaces, nothing drawn
+  }
   std::vector<float> image;
-  ppi::RenderExact(mesh, tf, view, image, this->NumberOfThreads);
+  ppi::RenderExact(mesh, tf, view, image, this->NumberOfThreads,
+    surfaces.Empty() && !surfaces.SurfacesOnly ? nullptr : &surfaces);
   std::copy(image.begin(), image.end(), rgba->GetPointer(0));
   rgba->Modified();
   return true;

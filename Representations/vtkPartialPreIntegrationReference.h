@@ -19,6 +19,7 @@
 
 class vtkCamera;
 class vtkFloatArray;
+class vtkLightCollection;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
 
@@ -41,6 +42,29 @@ public:
   /// (tau = opacity / unit distance, default), 1 logarithmic (-ln(1 - opacity)).
   vtkSetClampMacro(AttenuationConvention, int, 0, 1);
   vtkGetMacro(AttenuationConvention, int);
+  ///@}
+
+  ///@{
+  /**
+   * Isosurfaces, as vtkPartialPreIntegrationMapper's settings of the same
+   * names: IsosurfacesInVolume (default off) composites a surface layer where
+   * a ray crosses each of the property's iso values; IsosurfaceOpacity
+   * (default 0.5; negative: the scalar opacity function at the value);
+   * BlendMode vtkVolumeMapper::ISOSURFACE_BLEND (5) draws the surfaces alone,
+   * whatever IsosurfacesInVolume says. With the property's Shade on, the
+   * surfaces are lit by Lights (their transformed positions and focal points,
+   * as after a render), or by a headlight (white, intensity 1, along the
+   * camera's direction of projection) when Lights is nullptr.
+   */
+  vtkSetMacro(IsosurfacesInVolume, bool);
+  vtkGetMacro(IsosurfacesInVolume, bool);
+  vtkBooleanMacro(IsosurfacesInVolume, bool);
+  vtkSetClampMacro(IsosurfaceOpacity, double, -1.0, 1.0);
+  vtkGetMacro(IsosurfaceOpacity, double);
+  vtkSetMacro(BlendMode, int);
+  vtkGetMacro(BlendMode, int);
+  void SetLights(vtkLightCollection* lights);
+  vtkLightCollection* GetLights() { return this->Lights; }
   ///@}
 
   ///@{
@@ -75,6 +99,10 @@ protected:
   vtkFloatArray* OpaqueDepth = nullptr;
   int NumberOfThreads = 0;
   int AttenuationConvention = 0;
+  bool IsosurfacesInVolume = false;
+  double IsosurfaceOpacity = 0.5;
+  int BlendMode = 0;
+  vtkLightCollection* Lights = nullptr;
 
 private:
   vtkPartialPreIntegrationReference(const vtkPartialPreIntegrationReference&) = delete;
