@@ -34,6 +34,8 @@ void vtkPartialPreIntegrationMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitAtTransferFunctionNodes: " << this->SplitAtTransferFunctionNodes << "\n";
   os << indent << "DepthSortMode: " << sorts[this->DepthSortMode] << "\n";
   os << indent << "AttenuationConvention: " << conventions[this->AttenuationConvention] << "\n";
+  os << indent << "IsosurfacesInVolume: " << this->IsosurfacesInVolume << "\n";
+  os << indent << "IsosurfaceOpacity: " << this->IsosurfaceOpacity << "\n";
   os << indent << "PsiTableSize: " << this->PsiTableSize << "\n";
   os << indent << "TransferFunctionSize: " << this->TransferFunctionSize << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
@@ -101,10 +103,11 @@ void vtkPartialPreIntegrationMapper::GetLastCellOrder(vtkIdTypeArray* ids)
   }
 }
 
-// One render: bring the mesh, the scalars and the transfer function up to
-// date (each only when it changed), order the cells for this view, cut the
-// cells that nodes cut into pieces, draw them into a float image and
-// composite it over the renderer's. Internals has one method per phase.
+// One render: bring the mesh, the scalars, the isosurfaces and the transfer
+// function up to date (each only when it changed), order the cells for this
+// view, cut the cells that nodes (and iso values) cut into pieces, draw them
+// into a float image and composite it over the renderer's. Internals has one
+// method per phase.
 void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& I = *this->Impl;
@@ -141,11 +144,12 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   }
   const bool newContext = I.Context != win;
   const bool geometryChanged = I.UpdateMesh(this, input, win);
-  bool scalarsChanged = false, tfChanged = false;
+  bool scalarsChanged = false, surfacesChanged = false, tfChanged = false;
   if (!I.UpdateScalars(this, scalars, cellFlag == 1, property, geometryChanged || newContext,
         scalarsChanged) ||
-    I.Tets.empty() ||
-    !I.UpdateTransferFunction(this, property, scalarsChanged || newContext, tfChanged) ||
+    I.Tets.empty() || !I.UpdateIsosurfaces(this, property, surfacesChanged) ||
+    !I.UpdateTransferFunction(
+      this, property, scalarsChanged || newContext || surfacesChanged, tfChanged) ||
     I.TF.Nodes.empty())
   {
     return; // unusable scalars, no cells, an invalid property or no opacity: nothing to draw
@@ -163,6 +167,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   I.Sort(this, frame);
   profile.Phase(PROFILE_SORT, false);
   I.UpdatePieces(this, frame);
+  I.UpdateLights(this, renderer, frame);
   profile.Phase(PROFILE_PIECES, true);
 
   frame.Opaque = I.HasOpaqueGeometry(this, renderer);

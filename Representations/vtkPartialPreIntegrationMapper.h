@@ -156,6 +156,47 @@ public:
   vtkGetMacro(TransferFunctionSize, int);
   ///@}
 
+  ///@{
+  /**
+   * Isosurfaces of the rendered scalar, drawn inside the volume, exactly and
+   * in depth order, with no polygons: the values are the volume property's
+   * GetIsoSurfaceValues(). In a tetrahedron the scalar is linear, so each
+   * isosurface is a plane polygon inside the cell; every iso value is a node
+   * that cuts the cells it crosses into pieces (as transfer-function nodes
+   * do), and the piece above the value composites the surface layer where
+   * its ray segment meets it: the volume in front, the surface, the volume
+   * behind. Off by default (then nothing is drawn differently). With
+   * isosurfaces, cells are split at nodes whatever
+   * SplitAtTransferFunctionNodes and the integration mode say.
+   *
+   * The surface's colour is the colour function at the value; its opacity
+   * IsosurfaceOpacity (default 0.5; a negative value: the scalar opacity
+   * function at the value). With the property's Shade on, the surfaces are
+   * lit (Phong, as VTK lights polygons: the property's ambient, diffuse,
+   * specular and specular power, white specular colour, two-sided) by the
+   * renderer's switched-on lights taken as directional lights (a positional
+   * light lights from its position towards its focal point, with no
+   * attenuation or cone; up to 8 lights), with the cell's scalar gradient as
+   * the normal: constant over each tetrahedron, so the shading is flat per
+   * cell. The volume itself stays unlit.
+   *
+   * The blend mode vtkVolumeMapper::ISOSURFACE_BLEND (SetBlendMode(5)) draws
+   * the surfaces alone, with or without IsosurfacesInVolume. Values outside
+   * the scalars' range draw nothing; NaN values are ignored (one warning).
+   * Cell scalars have no isosurfaces inside cells: none are drawn (one
+   * warning).
+   */
+  vtkSetMacro(IsosurfacesInVolume, bool);
+  vtkGetMacro(IsosurfacesInVolume, bool);
+  vtkBooleanMacro(IsosurfacesInVolume, bool);
+  vtkSetClampMacro(IsosurfaceOpacity, double, -1.0, 1.0);
+  vtkGetMacro(IsosurfaceOpacity, double);
+  /// The number of isosurfaces the last render drew (0: the feature was off or had no usable value).
+  vtkGetMacro(LastRenderIsosurfaces, int);
+  /// The number of lights the last render lit the isosurfaces with (0: unlit or no surfaces).
+  vtkGetMacro(LastRenderLights, int);
+  ///@}
+
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
   bool IsSupported(vtkRenderWindow* window) override;
@@ -261,6 +302,10 @@ protected:
   int DepthSortMode = TOPOLOGICAL;
   vtkIdType LastSortCycles = 0;
   int AttenuationConvention = LINEAR;
+  bool IsosurfacesInVolume = false;
+  double IsosurfaceOpacity = 0.5;
+  int LastRenderIsosurfaces = 0;
+  int LastRenderLights = 0;
   bool LastRenderSplit = false;
   bool LastRenderConstantAttenuation = false;
   bool LastRenderCellScalars = false;

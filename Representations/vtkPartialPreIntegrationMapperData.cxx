@@ -5,18 +5,21 @@
 #include "vtkPartialPreIntegrationMapperInternals.h"
 
 #include "ppiTetra.h"
+#include "ppiVTKIsosurfaces.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkLightCollection.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPoints.h"
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
@@ -208,6 +211,44 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self,
   return true;
 }
 
+// The isosurfaces asked for (ppiVTKIsosurfaces): their values in the scalars'
+// frame, colours and opacities. changed: they differ from the last render's
+// (then the nodes are rebuilt).
+bool vtkPartialPreIntegrationMapper::Internals::UpdateIsosurfaces(
+  Mapper* self, vtkVolumeProperty* property, bool& changed)
+{
+  ppi::Isosurfaces next;
+  next.SurfacesOnly = self->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  int nan = 0;
+  if (self->IsosurfacesInVolume || next.SurfacesOnly)
+  {
+    if (this->CellData)
+    {
+      if (!this->WarnedCellDataSurfaces)
+      {
+        vtkWarningWithObjectMacro(self, "Isosurfaces of cell scalars are not drawn (the scalar "
+                                        "is constant in each cell)");
+        this->WarnedCellDataSurfaces = true;
+      }
+    }
+    else
+    {
+      nan = ppi::IsosurfacesFromProperty(
+        property, self->IsosurfaceOpacity, this->ScalarRange, this->ValueFrame, next);
+    }
+  }
+  if (nan && nan != this->ReportedNaNIsoValues)
+  {
+    vtkWarningWithObjectMacro(self, << nan << " isosurface value" << (nan > 1 ? "s are" : " is")
+                                    << " NaN and ignored");
+  }
+  this->ReportedNaNIsoValues = nan;
+  changed = next.Values != this->Surfaces.Values || next.Colours != this->Surfaces.Colours ||
+    next.SurfacesOnly != this->Surfaces.SurfacesOnly;
+  this->Surfaces = std::move(next);
+  return true;
+}
+
 // What the GPU integrates: the function (ppiVTKTransferFunction), its key
 // nodes in float, and which cells they cut. Rebuilt only when changed (the
 // functions' own times and the unit distance: a vtkVolumeProperty's MTime
@@ -259,6 +300,54 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
     for (int c = 0; c < 4; ++c)
     {
       this->NodeValues.push_back(static_cast<float>(std::min(this->TF.Values[k][c], 1e30)));
+    }
+  }
+  // each iso value is a node too (on the straight line between its key
+  // nodes, so the function is unchanged) that carries its surface; a value
+  // equal to a node (in float) makes that node (the last of equal ones) carry it
+  this->NodeSurfaces.clear();
+  this->SurfaceNodes = 0;
+  if (!this->Surfaces.Empty())
+  {
+    std::vector<double> keyX; // the key nodes in double, in the frame
+    for (const size_t k : ppi::KeyNodes(this->TF))
+    {
+      keyX.push_back(this->ValueFrame(nodes[k]));
+    }
+    this->NodeSurfaces.assign(this->NodePositions.size() * 4, 0.0f);
+    for (size_t i = 0; i < this->Surfaces.Values.size(); ++i)
+    {
+      const double x = this->Surfaces.Values[i];
+      const float xf = static_cast<float>(x);
+      const size_t p = static_cast<size_t>(
+        std::upper_bound(this->NodePositions.begin(), this->NodePositions.end(), xf) -
+        this->NodePositions.begin());
+      size_t at = p - 1;
+      if (p == 0 || this->NodePositions[p - 1] != xf)
+      {
+        at = p;
+        float value[4];
+        for (int c = 0; c < 4; ++c)
+        {
+          const double v0 = this->NodeValues[4 * (p > 0 ? p - 1 : 0) + c];
+          const double v1 = this->NodeValues[4 * (p < keyX.size() ? p : p - 1) + c];
+          const double x0 = p > 0 ? keyX[p - 1] : x, x1 = p < keyX.size() ? keyX[p] : x;
+          const double w = x1 > x0 ? (x - x0) / (x1 - x0) : 0.0;
+          value[c] = static_cast<float>(v0 == v1 ? v0 : (1 - w) * v0 + w * v1);
+        }
+        this->NodePositions.insert(this->NodePositions.begin() + at, xf);
+        this->NodeValues.insert(this->NodeValues.begin() + 4 * at, value, value + 4);
+        this->NodeSurfaces.insert(this->NodeSurfaces.begin() + 4 * at, 4, 0.0f);
+        keyX.insert(keyX.begin() + at, x);
+      }
+      if (this->NodeSurfaces[4 * at + 3] == 0.0f && this->Surfaces.Colours[i][3] > 0)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          this->NodeSurfaces[4 * at + c] = static_cast<float>(this->Surfaces.Colours[i][c]);
+        }
+        ++this->SurfaceNodes;
+      }
     }
   }
   // which cells they cut: a cut cell is one piece (its first interval) or, split, one per interval
@@ -370,10 +459,16 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
 }
 
 // What is drawn: the cells, split into pieces between nodes where nodes cut them.
+// Isosurfaces need the pieces: with them cells are split whatever the
+// settings, and surfaces alone (ISOSURFACE_BLEND) draw only the pieces that
+// carry a surface at their lower bound.
 void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame& frame)
 {
-  frame.Split = self->SplitAtTransferFunctionNodes && this->NeedsSplit &&
-    self->IntegrationMode != Mapper::AVERAGE && !this->CellData;
+  const bool surfaces = this->SurfaceNodes > 0;
+  frame.Split = this->NeedsSplit && !this->CellData &&
+    (surfaces || (self->SplitAtTransferFunctionNodes && self->IntegrationMode != Mapper::AVERAGE));
+  frame.Surfaces = surfaces && frame.Split;
+  frame.SurfacesOnly = this->Surfaces.SurfacesOnly;
   const std::array<double, 2> piecesKey = { static_cast<double>(frame.Split),
     static_cast<double>(self->TransferFunctionUploadCount) };
   if (piecesKey == this->PiecesKey)
@@ -383,15 +478,61 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame
   ppi::OrderPieces(this->Order, this->CellNodes.data(), frame.Split, this->NodePositions,
     this->Planes.data(), this->Points.data(), this->Tets.data(), frame.EyeMC, frame.DirMC,
     frame.Perspective, this->Pieces);
+  if (frame.SurfacesOnly)
+  {
+    size_t kept = 0;
+    for (size_t k = 0; frame.Surfaces && k + 1 < this->Pieces.size(); k += 2)
+    {
+      const uint32_t j = this->Pieces[k + 1] & ~ppi::PieceClip;
+      if ((this->Pieces[k + 1] & ppi::PieceClip) && j > 0 && this->NodeSurfaces[4 * (j - 1) + 3] > 0)
+      {
+        this->Pieces[kept++] = this->Pieces[k];
+        this->Pieces[kept++] = this->Pieces[k + 1];
+      }
+    }
+    this->Pieces.resize(kept);
+  }
   this->PieceTB.Upload(this->Pieces, GL_RG32UI);
   this->PiecesKey = piecesKey;
+}
+
+// The lights of the isosurfaces, in view coordinates (when they are lit).
+void vtkPartialPreIntegrationMapper::Internals::UpdateLights(
+  Mapper* self, vtkRenderer* renderer, Frame& frame)
+{
+  frame.Shade = frame.Surfaces && this->Surfaces.Lighting.Enabled;
+  frame.LightCount = 0;
+  if (!frame.Shade)
+  {
+    return;
+  }
+  const int positional = ppi::LightsFromCollection(renderer->GetLights(),
+    renderer->GetActiveCamera()->GetModelViewTransformMatrix(), this->Lights);
+  const int count = static_cast<int>(this->Lights.size());
+  if ((positional || count > MaxLights) && !this->WarnedLights)
+  {
+    vtkWarningWithObjectMacro(self, "Isosurfaces are lit by directional lights only, at most "
+        << MaxLights << ": " << positional << " positional light(s) lit as directional, "
+        << std::max(0, count - MaxLights) << " light(s) beyond the first " << MaxLights
+        << " ignored");
+    this->WarnedLights = true;
+  }
+  frame.LightCount = std::min(count, static_cast<int>(MaxLights));
+  for (int l = 0; l < frame.LightCount; ++l)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      frame.LightDirections[3 * l + c] = static_cast<float>(this->Lights[l].Direction[c]);
+      frame.LightColours[3 * l + c] = static_cast<float>(this->Lights[l].Colour[c]);
+    }
+  }
 }
 
 size_t vtkPartialPreIntegrationMapper::Internals::CPUMemoryBytes() const
 {
   size_t bytes = this->Sorter.MemoryBytes();
   for (const std::vector<float>* v : { &this->Points, &this->CellScalars, &this->Centroids,
-         &this->Planes, &this->NodePositions, &this->NodeValues })
+         &this->Planes, &this->NodePositions, &this->NodeValues, &this->NodeSurfaces })
   {
     bytes += 4 * v->capacity();
   }

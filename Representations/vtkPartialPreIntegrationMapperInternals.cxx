@@ -105,6 +105,14 @@ void vtkPartialPreIntegrationMapper::Internals::Upload(
   {
     this->NodePositionTB.Upload(this->NodePositions, GL_R32F);
     this->NodeValueTB.Upload(this->NodeValues, GL_RGBA32F);
+    if (this->SurfaceNodes > 0)
+    {
+      this->NodeSurfaceTB.Upload(this->NodeSurfaces, GL_RGBA32F);
+    }
+    else
+    {
+      this->NodeSurfaceTB.Release();
+    }
     ++self->TransferFunctionUploadCount;
   }
 }
@@ -112,7 +120,8 @@ void vtkPartialPreIntegrationMapper::Internals::Upload(
 // The Psi table: built once per size in the process, uploaded once per size.
 void vtkPartialPreIntegrationMapper::Internals::UpdatePsiTable(Mapper* self, vtkOpenGLRenderWindow* win, Frame& frame)
 {
-  frame.NeedPsi = self->IntegrationMode == Mapper::PARTIAL_PRE_INTEGRATION && !this->ConstantTau;
+  frame.NeedPsi = self->IntegrationMode == Mapper::PARTIAL_PRE_INTEGRATION && !this->ConstantTau &&
+    !this->Surfaces.SurfacesOnly;
   if (!frame.NeedPsi || this->PsiTextureSize == self->PsiTableSize)
   {
     return;
@@ -199,6 +208,21 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(Mapper* self, vtkOp
   {
     defines << "#define PPI_OPAQUE_DEPTH\n";
   }
+  if (frame.Surfaces)
+  {
+    defines << "#define PPI_ISOSURFACES\n";
+  }
+  if (frame.Surfaces && frame.SurfacesOnly)
+  {
+    defines << "#define PPI_SURFACES_ONLY\n";
+  }
+  if (frame.Shade)
+  {
+    defines << "#define PPI_SHADE\n"
+            << "#define PPI_LIGHT_COUNT " << frame.LightCount << "\n";
+  }
+  self->LastRenderIsosurfaces = frame.Surfaces ? this->SurfaceNodes : 0;
+  self->LastRenderLights = frame.Shade ? frame.LightCount : 0;
   self->LastRenderSplit = frame.Split;
   self->LastRenderConstantAttenuation = constantTau;
   self->LastRenderCellScalars = this->CellData;
@@ -343,6 +367,26 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
       ToGL(dcvc, m);
       prog->SetUniformMatrix4x4("DCVCMatrix", m);
     }
+    if (frame.Surfaces)
+    {
+      this->NodeSurfaceTB.Activate(win);
+      prog->SetUniformi("nodeSurfaces", this->NodeSurfaceTB.Unit);
+    }
+    if (frame.Shade)
+    {
+      const ppi::Shading& shading = this->Surfaces.Lighting;
+      const float material[4] = { static_cast<float>(shading.Ambient),
+        static_cast<float>(shading.Diffuse), static_cast<float>(shading.Specular),
+        static_cast<float>(shading.SpecularPower) };
+      prog->SetUniform4f("material", material);
+      if (frame.LightCount > 0)
+      {
+        prog->SetUniform3fv("lightDirections", frame.LightCount,
+          reinterpret_cast<const float(*)[3]>(frame.LightDirections));
+        prog->SetUniform3fv("lightColours", frame.LightCount,
+          reinterpret_cast<const float(*)[3]>(frame.LightColours));
+      }
+    }
     this->PointTB.Activate(win);
     prog->SetUniformi("pointTexture", this->PointTB.Unit);
     this->TetTB.Activate(win);
@@ -370,6 +414,7 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     }
     this->NodeValueTB.Deactivate(win);
     this->NodePositionTB.Deactivate(win);
+    this->NodeSurfaceTB.Deactivate(win);
     if (frame.Opaque)
     {
       this->DepthTexture->Deactivate();
@@ -423,7 +468,7 @@ void vtkPartialPreIntegrationMapper::Internals::RecordFrame(Mapper* self, const 
   self->NumberOfPiecesRendered = static_cast<vtkIdType>(this->Pieces.size() / 2);
   self->GPUMemoryBytes = static_cast<vtkIdType>(this->PointTB.Bytes + this->TetTB.Bytes +
     this->PieceTB.Bytes + (this->CellData ? this->CellScalarTB.Bytes : 0) +
-    this->NodePositionTB.Bytes + this->NodeValueTB.Bytes +
+    this->NodePositionTB.Bytes + this->NodeValueTB.Bytes + this->NodeSurfaceTB.Bytes +
     (this->DepthSize[0] > 0 ? 4 * static_cast<size_t>(this->DepthSize[0]) * this->DepthSize[1]
                             : 0) +
     4 * static_cast<size_t>(this->PsiTextureSize) * this->PsiTextureSize +
@@ -440,6 +485,7 @@ void vtkPartialPreIntegrationMapper::Internals::Release(vtkWindow* win)
     this->CellScalarTB.Release();
     this->NodePositionTB.Release();
     this->NodeValueTB.Release();
+    this->NodeSurfaceTB.Release();
   }
   this->PsiTexture->ReleaseGraphicsResources(win);
   this->DepthTexture->ReleaseGraphicsResources(win);

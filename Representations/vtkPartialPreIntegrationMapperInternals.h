@@ -10,6 +10,7 @@
 #include "vtkPartialPreIntegrationMapper.h"
 
 #include "ppiGLTextureBuffer.h"
+#include "ppiIsosurface.h"
 #include "ppiSort.h"
 #include "ppiTransferFunction.h"
 #include "ppiVTKTransferFunction.h"
@@ -40,6 +41,8 @@ class vtkPartialPreIntegrationMapper::Internals
 {
 public:
   using Mapper = vtkPartialPreIntegrationMapper;
+  /// The most lights the isosurfaces are lit by (the shader's arrays).
+  static constexpr int MaxLights = 8;
 
   /// What one frame draws: the camera, the image and the features it needs.
   struct Frame
@@ -58,6 +61,12 @@ public:
     bool Split = false;
     bool Opaque = false;
     bool NeedPsi = false;
+    bool Surfaces = false;     // isosurfaces are drawn (some node is one, cells are split)
+    bool SurfacesOnly = false; // ... alone (ISOSURFACE_BLEND)
+    bool Shade = false;        // ... lit
+    int LightCount = 0;
+    float LightDirections[3 * MaxLights]; // view coordinates, unit
+    float LightColours[3 * MaxLights];
   };
 
   /// Wall time of each phase (Mapper::ProfilePhases), waiting for the GPU when asked.
@@ -77,11 +86,13 @@ public:
   void UseWindow(vtkOpenGLRenderWindow* win);
   bool UpdateMesh(Mapper* self, vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* win);
   bool UpdateScalars(Mapper* self, vtkDataArray* scalars, bool cellData, vtkVolumeProperty* property, bool force, bool& changed);
+  bool UpdateIsosurfaces(Mapper* self, vtkVolumeProperty* property, bool& changed);
   bool UpdateTransferFunction(Mapper* self, vtkVolumeProperty* property, bool force, bool& changed);
   void Upload(Mapper* self, bool geometry, bool scalars, bool transferFunction, vtkDataArray* array);
   void UpdatePsiTable(Mapper* self, vtkOpenGLRenderWindow* win, Frame& frame);
   bool SetUpFrame(Mapper* self, vtkRenderer* renderer, vtkVolume* volume,
     vtkOpenGLRenderWindow* win, Frame& frame);
+  void UpdateLights(Mapper* self, vtkRenderer* renderer, Frame& frame);
   void Sort(Mapper* self, const Frame& frame);
   void UpdatePieces(Mapper* self, Frame& frame);
   bool HasOpaqueGeometry(Mapper* self, vtkRenderer* renderer);
@@ -139,8 +150,18 @@ public:
   int PsiTextureSize = 0;
   vtkOpenGLRenderWindow* Context = nullptr;
 
-  ppi::GLTextureBuffer PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB;
-  std::vector<float> NodePositions, NodeValues; // the key nodes, as uploaded
+  // isosurfaces: those asked for (values in ValueFrame), and the nodes that are one
+  ppi::Isosurfaces Surfaces;
+  int SurfaceNodes = 0;            // nodes that carry a surface
+  int ReportedNaNIsoValues = 0;    // the NaN iso values last warned about
+  bool WarnedCellDataSurfaces = false;
+  bool WarnedLights = false;
+  std::vector<ppi::Light> Lights;  // this frame's, view coordinates
+
+  ppi::GLTextureBuffer PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB,
+    NodeSurfaceTB;
+  std::vector<float> NodePositions, NodeValues; // the key nodes (and iso values), as uploaded
+  std::vector<float> NodeSurfaces; // per node: rgb, opacity of its isosurface (0: none); empty without
   vtkNew<vtkTextureObject> PsiTexture;
   vtkNew<vtkTextureObject> DepthTexture; // opaque geometry's depth, this viewport
   int DepthSize[2] = { 0, 0 };

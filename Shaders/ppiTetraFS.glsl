@@ -17,6 +17,11 @@
 //   PPI_CONSTANT_TAU   attenuation is the same everywhere: Psi(a,a) closed form
 //   PPI_CELL_SCALARS   one scalar per cell: constant colour and attenuation
 //   PPI_OPAQUE_DEPTH   stop segments at the opaque geometry's depth
+//   PPI_ISOSURFACES    (with PPI_SPLIT) iso values are nodes too: a piece whose
+//                      lower bound is one composites that surface's layer
+//                      where its segment meets it
+//   PPI_SURFACES_ONLY  ... and nothing else (ISOSURFACE_BLEND)
+//   PPI_SHADE          ... lit by PPI_LIGHT_COUNT directional lights
 // Output is premultiplied RGBA for back-to-front "over" blending.
 // Along this fragment's ray x(sigma) = x + sigma d each quantity is
 // q(x) + sigma q', q(x) interpolated over the face, q' from the cell (see the
@@ -30,6 +35,17 @@ flat in vec4 interval;       // x_{j-1}, 1 / (x_j - x_{j-1}), clip bounds
 flat in vec4 intervalValue0; // the function at x_{j-1}
 flat in vec4 intervalValue1; // the function at x_j
 flat in int intervalIndex;   // j
+#ifdef PPI_ISOSURFACES
+flat in vec4 surface;        // the surface at x_{j-1}: rgb, opacity (0: none)
+#endif
+#ifdef PPI_SHADE
+flat in vec3 gradientVC;     // the scalar's gradient: the surface's normal
+uniform vec4 material;       // ambient, diffuse, specular, specular power
+#if PPI_LIGHT_COUNT > 0
+uniform vec3 lightDirections[PPI_LIGHT_COUNT]; // where each light travels (view coordinates, unit)
+uniform vec3 lightColours[PPI_LIGHT_COUNT];    // diffuse colour x intensity
+#endif
+#endif
 
 uniform vec3 eyeVC;        // perspective: the eye; parallel: the direction of view
 #if PPI_MODE == PPI_MODE_TABLE
@@ -158,6 +174,32 @@ float psiExact(float a, float b, float zeta)
 }
 #endif
 
+#ifdef PPI_SHADE
+// The lit colour of a surface point (ppi::ShadeSurface): Phong with the
+// normal turned towards the eye, white specular colour, clamped to [0, 1].
+vec3 shadeSurface(vec3 rgb, vec3 normal, vec3 toEye)
+{
+  float len = length(normal);
+  vec3 n = len > 0.0 ? normal / len : vec3(0.0);
+  n = dot(n, toEye) < 0.0 ? -n : n;
+  vec3 diffuse = vec3(0.0);
+  vec3 specular = vec3(0.0);
+#if PPI_LIGHT_COUNT > 0
+  for (int l = 0; l < PPI_LIGHT_COUNT; ++l)
+  {
+    vec3 L = lightDirections[l];
+    float nl = dot(n, L);
+    float df = max(0.0, -nl);
+    float rv = dot(L - 2.0 * nl * n, toEye);
+    float sf = df > 0.0 && rv > 0.0 ? pow(max(rv, 1.0e-30), material.w) : 0.0;
+    diffuse += df * lightColours[l];
+    specular += sf * lightColours[l];
+  }
+#endif
+  return clamp(material.x * rgb + material.y * rgb * diffuse + material.z * specular, 0.0, 1.0);
+}
+#endif
+
 // Premultiplied colour and opacity of a segment of length D along which colour
 // and attenuation vary linearly from front to back.
 vec4 integrate(vec4 front, vec4 back, float D)
@@ -223,6 +265,9 @@ void main()
   float tNear = -faceScalarNear.y / (dScalarNear.y != 0.0 ? dScalarNear.y : 1.0);
   tIn = dScalarNear.y > 0.0 ? max(tIn, tNear) : tIn;
   tOut = dScalarNear.y < 0.0 ? min(tOut, tNear) : tOut;
+#ifdef PPI_ISOSURFACES
+  float tSurface = 0.0; // sigma where s = x_{j-1}: where the ray meets this piece's surface
+#endif
 #ifdef PPI_SPLIT
   {
     // a piece of a cell that nodes cut: the part of the segment where the
@@ -233,6 +278,9 @@ void main()
     float r = 1.0 / (ds != 0.0 ? ds : 1.0);
     float ta = (interval.z - s0) * r;
     float tb = (interval.w - s0) * r;
+#ifdef PPI_ISOSURFACES
+    tSurface = ta;
+#endif
     tIn = ds != 0.0 ? max(tIn, min(ta, tb)) : tIn;
     tOut = ds != 0.0 ? min(tOut, max(ta, tb)) : tOut;
     if (ds == 0.0 && (s0 < interval.z || s0 > interval.w))
@@ -257,6 +305,19 @@ void main()
       }
     }
   }
+#endif
+#ifdef PPI_ISOSURFACES
+  // the ray meets the surface where this piece's lower bound clipped one end
+  // of the segment: inside the cell, behind the near plane, in front of the
+  // opaque depth (the neighbouring piece computes the same sigma: it is not
+  // drawn twice)
+  bool onSurface = surface.a > 0.0 && dScalarNear.x != 0.0 && tSurface >= tIn && tSurface <= tOut;
+#ifdef PPI_SURFACES_ONLY
+  if (!onSurface)
+  {
+    discard;
+  }
+#endif
 #endif
   if (!(tOut > tIn))
   {
@@ -288,6 +349,23 @@ void main()
 #ifdef PPI_CELL_SCALARS
   float zeta = exp(-front.a * D);
   gl_FragData[0] = vec4(front.rgb * (1.0 - zeta), 1.0 - zeta);
+#elif defined(PPI_ISOSURFACES)
+  {
+#ifdef PPI_SURFACES_ONLY
+    vec4 volume = vec4(0.0);
+#else
+    vec4 volume = integrate(front, back, D);
+#endif
+    vec3 rgb = surface.rgb;
+#ifdef PPI_SHADE
+    rgb = shadeSurface(rgb, gradientVC, -normalize(d));
+#endif
+    vec4 layer = (onSurface ? surface.a : 0.0) * vec4(rgb, 1.0);
+    // s grows away from the eye (ds > 0): the piece lies behind its lower
+    // bound, the surface at its front; otherwise at its back
+    gl_FragData[0] = dScalarNear.x > 0.0 ? layer + (1.0 - layer.a) * volume
+                                         : volume + (1.0 - volume.a) * layer;
+  }
 #else
   gl_FragData[0] = integrate(front, back, D);
 #endif

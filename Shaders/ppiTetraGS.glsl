@@ -42,6 +42,15 @@ flat out vec4 interval;     // x_{j-1}, 1 / (x_j - x_{j-1}), clip bounds (cut ce
 flat out vec4 intervalValue0; // rgb, tau at x_{j-1}
 flat out vec4 intervalValue1; // rgb, tau at x_j
 flat out int intervalIndex;  // j
+#ifdef PPI_ISOSURFACES
+// The isosurface this piece composites: the one at its lower bound x_{j-1}
+// (a cut cell's piece above an iso value), else none (opacity 0).
+uniform samplerBuffer nodeSurfaces; // rgb, opacity of the isosurface at each node
+flat out vec4 surface;
+#endif
+#ifdef PPI_SHADE
+flat out vec3 gradientVC;   // the scalar's gradient: the isosurface's normal
+#endif
 
 void main()
 {
@@ -96,6 +105,9 @@ void main()
     clip && j > 0 ? x0 : -3.0e38, clip && j < nodeCount ? x1 : 3.0e38);
   vec4 value0 = texelFetch(nodeValues, i0);
   vec4 value1 = texelFetch(nodeValues, i1);
+#ifdef PPI_ISOSURFACES
+  vec4 surfaceOut = clip && j > 0 ? texelFetch(nodeSurfaces, i0) : vec4(0.0);
+#endif
   mat4 bary = mat4(B[0], B[1], B[2], B[3]);
   mat4 scalarNear = mat4(S, nearPlaneVC, vec4(0.0), vec4(0.0));
   // The cell part of every ray quantity (see the outputs above):
@@ -204,6 +216,12 @@ void main()
     intervalValue0 = value0;
     intervalValue1 = value1;
     intervalIndex = j;
+#ifdef PPI_ISOSURFACES
+    surface = surfaceOut;
+#endif
+#ifdef PPI_SHADE
+    gradientVC = S.xyz;
+#endif
     gl_Position = VCDCMatrix * vec4(corner, 1.0);
     EmitVertex();
   }

@@ -21,6 +21,7 @@ set_tests_properties(TestPieceOrder PROPERTIES LABELS "core")
 # Rendering tests: one driver, one ctest each (need an OpenGL context: xvfb-run).
 set(ppi_render_tests
   TestSingleTetrahedron.cxx
+  TestIsosurfaceSingleTetrahedron.cxx
   TestPartialPreIntegrationImage.cxx
   TestBaselineRejectsWrongImages.cxx
   TestBadInput.cxx)
