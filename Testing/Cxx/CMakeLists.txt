@@ -44,7 +44,8 @@ set(ppi_baseline_dir "${CMAKE_SOURCE_DIR}/Data/Baseline")
 set(ppi_bad_input_cases
   EmptyGrid NoScalars MissingNamedArray NonFiniteScalars DegenerateCells Hexahedra
   LargeOffsetTinyCells ZeroUnitDistance EmptyOpacityFunction OneNodeTransferFunctions
-  WindowResize TwoWindows ReleaseGraphicsResources)
+  WindowResize TwoWindows ReleaseGraphicsResources IsosurfaceOutOfRange IsosurfaceNaN
+  IsosurfaceCellScalars)
 set(ppi_render_test_names "")
 foreach (test IN LISTS ppi_render_tests)
   get_filename_component(name "${test}" NAME_WE)

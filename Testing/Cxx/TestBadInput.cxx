@@ -3,7 +3,8 @@
 // infinite scalars, degenerate and inverted cells, duplicate points, cells
 // other than tetrahedra, coordinates offset by 1e6 with 1e-6 cells, unit
 // distance <= 0, empty and one-node transfer functions, a window resize, two
-// windows, and ReleaseGraphicsResources followed by rendering again.
+// windows, and ReleaseGraphicsResources followed by rendering again; iso
+// values outside the scalars' range or NaN, and isosurfaces of cell scalars.
 //
 // PPIRenderTests TestBadInput CASE runs one case (one ctest each,
 // TestBadInput.CASE: Testing/Cxx/CMakeLists.txt lists the names of Cases
@@ -12,6 +13,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
+#include "vtkContourValues.h"
 #include "vtkDoubleArray.h"
 #include "vtkPartialPreIntegrationMapper.h"
 #include "vtkPartialPreIntegrationReference.h"
@@ -22,6 +24,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -71,14 +74,17 @@ vtkSmartPointer<vtkVolumeProperty> Property(double unit = 0.5)
 
 // renders; returns the worst |gpu - exact| (or -1 if no image), checks NaN and GL errors
 double RenderAndCompare(Rig& rig, vtkUnstructuredGrid* grid, vtkVolumeProperty* property,
-  bool& finite, bool& glOk, bool compare = true)
+  bool& finite, bool& glOk, bool compare = true, bool placeCamera = true)
 {
   rig.Mapper->SetInputData(grid);
   rig.Volume->SetProperty(property);
-  rig.Renderer->ResetCamera();
-  rig.Renderer->GetActiveCamera()->Azimuth(20);
-  rig.Renderer->GetActiveCamera()->Elevation(15);
-  rig.Renderer->ResetCameraClippingRange();
+  if (placeCamera)
+  {
+    rig.Renderer->ResetCamera();
+    rig.Renderer->GetActiveCamera()->Azimuth(20);
+    rig.Renderer->GetActiveCamera()->Elevation(15);
+    rig.Renderer->ResetCameraClippingRange();
+  }
   rig.Window->Render();
   glOk = glGetError() == GL_NO_ERROR;
   vtkNew<vtkFloatArray> gpu;
@@ -345,6 +351,94 @@ void ReleaseGraphicsResources()
     "ReleaseGraphicsResources, then rendering again: error " + std::to_string(e));
 }
 
+// the mapper's float image of the last render
+std::vector<float> LastImage(Rig& rig)
+{
+  vtkNew<vtkFloatArray> img;
+  if (!rig.Mapper->GetLastImage(rig.Window, img))
+  {
+    return {};
+  }
+  return std::vector<float>(img->GetPointer(0), img->GetPointer(0) + img->GetNumberOfValues());
+}
+
+void IsosurfaceOutOfRange()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto g = Cube(); // scalars in [0, 1]
+  auto p = Property();
+  RenderAndCompare(rig, g, p, finite, glOk);
+  const std::vector<float> without = LastImage(rig);
+  const double values[] = { -0.5, 1.5, HUGE_VAL, -HUGE_VAL, 1.0 }; // 1.0: the maximum, crossed nowhere
+  for (int k = 0; k < 5; ++k)
+  {
+    p->GetIsoSurfaceValues()->SetValue(k, values[k]);
+  }
+  rig.Mapper->IsosurfacesInVolumeOn();
+  messages = 0;
+  const double e = RenderAndCompare(rig, g, p, finite, glOk, true, false);
+  Expect(finite && glOk && messages == 0 && LastImage(rig) == without &&
+      rig.Mapper->GetLastRenderIsosurfaces() == 0 && e <= tol,
+    "iso values outside the scalars' range (and +-Inf): nothing extra drawn (the image without "
+    "them, bit for bit), no message");
+}
+
+void IsosurfaceNaN()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto g = Cube();
+  auto p = Property();
+  p->GetIsoSurfaceValues()->SetValue(0, 0.5);
+  rig.Mapper->IsosurfacesInVolumeOn();
+  RenderAndCompare(rig, g, p, finite, glOk);
+  const std::vector<float> one = LastImage(rig);
+  p->GetIsoSurfaceValues()->SetValue(1, std::nan(""));
+  messages = 0;
+  RenderAndCompare(rig, g, p, finite, glOk, false, false);
+  RenderAndCompare(rig, g, p, finite, glOk, false, false); // the same again: no second warning
+  Expect(finite && glOk && messages == 1 && LastImage(rig) == one &&
+      rig.Mapper->GetLastRenderIsosurfaces() == 1,
+    "a NaN iso value beside 0.5: one warning over two renders, ignored (the image of 0.5 alone, "
+    "bit for bit)");
+}
+
+void IsosurfaceCellScalars()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto g = Cube();
+  vtkDataArray* s = g->GetPointData()->GetScalars();
+  vtkNew<vtkDoubleArray> c; // per cell: the mean of its corners
+  c->SetName("c");
+  for (vtkIdType i = 0; i < g->GetNumberOfCells(); ++i)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    g->GetCellPoints(i, npts, ids);
+    double sum = 0;
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      sum += s->GetTuple1(ids[k]);
+    }
+    c->InsertNextValue(sum / npts);
+  }
+  g->GetPointData()->SetScalars(nullptr);
+  g->GetPointData()->RemoveArray("t");
+  g->GetCellData()->SetScalars(c);
+  auto p = Property();
+  RenderAndCompare(rig, g, p, finite, glOk);
+  const std::vector<float> without = LastImage(rig);
+  p->GetIsoSurfaceValues()->SetValue(0, 0.5);
+  rig.Mapper->IsosurfacesInVolumeOn();
+  messages = 0;
+  const double e = RenderAndCompare(rig, g, p, finite, glOk, true, false);
+  RenderAndCompare(rig, g, p, finite, glOk, false, false);
+  Expect(finite && glOk && messages == 1 && LastImage(rig) == without && e <= tol,
+    "isosurfaces of cell scalars: one warning, none drawn (the image without them, bit for bit)");
+}
+
 // The cases, by the name of their ctest (TestBadInput.<Name>).
 const struct
 {
@@ -364,6 +458,9 @@ const struct
   { "WindowResize", WindowResize },
   { "TwoWindows", TwoWindows },
   { "ReleaseGraphicsResources", ReleaseGraphicsResources },
+  { "IsosurfaceOutOfRange", IsosurfaceOutOfRange },
+  { "IsosurfaceNaN", IsosurfaceNaN },
+  { "IsosurfaceCellScalars", IsosurfaceCellScalars },
 };
 }
 
