@@ -33,6 +33,10 @@ foreach (seed IN ITEMS 99 31337)
 endforeach ()
 ppi_add_python_test(TestOpaqueSurfacesCutVolume TestOpaqueSurfacesCutVolume.py
   "${CMAKE_BINARY_DIR}/Testing/Temporary")
+# isosurfaces inside the volume (they write their pictures to Testing/Temporary)
+foreach (name IN ITEMS TestIsosurfacesTranslucent TestIsosurfaceBlendMode TestIsosurfaceLighting)
+  ppi_add_python_test(${name} ${name}.py "${CMAKE_BINARY_DIR}/Testing/Temporary")
+endforeach ()
 
 # The same baseline from Python under the headless contexts, no X display
 # (Python loads VTK privately, so OSMesa needs the GL redirect preloaded).

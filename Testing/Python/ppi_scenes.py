@@ -295,3 +295,54 @@ def footprint_edge_distance(grid, camera, width, height, pixels):
         t = np.clip(((p - a) * e).sum(axis=1) / ee, 0.0, 1.0)
         out.append(float(np.sqrt((((a + t[:, None] * e) - p) ** 2).sum(axis=1)).min()))
     return out
+
+
+TIE_PIXELS = 1 / 128.0  # a cell's footprint edge this close to a pixel centre: a rasterisation tie
+
+
+def float_errors(img, exact, grid, camera, bound=1 / 1024.0):
+    """Our float image against the exact one: the worst error over the pixels
+    both cover that are no rasterisation tie, and the ties: pixels only one
+    covers, and pixels over `bound` where a cell's footprint edge passes within
+    TIE_PIXELS of the centre (the rasteriser and the exact intersection may
+    then disagree on that cell)."""
+    h, w = img.shape[:2]
+    both = (img[..., 3] > 0) & (exact[..., 3] > 0)
+    d = np.abs(img.astype(np.float64) - exact).max(axis=2)
+    over = both & (d > bound)
+    marked = [tuple(p) for p in np.argwhere(over)]
+    near = np.zeros_like(over)
+    for (j, i), dist in zip(marked, footprint_edge_distance(grid, camera, w, h, marked) if marked else []):
+        near[j, i] = dist < TIE_PIXELS
+    return {"max": float(d[both & ~near].max(initial=0.0)),
+            "ties": int(((img[..., 3] > 0) != (exact[..., 3] > 0)).sum() + near.sum()),
+            "covered": int(both.sum())}
+
+
+def set_isosurfaces(prop, values):
+    """The volume property's iso values (GetIsoSurfaceValues)."""
+    contours = prop.GetIsoSurfaceValues()
+    contours.SetNumberOfContours(len(values))
+    for k, v in enumerate(values):
+        contours.SetValue(k, v)
+
+
+def contour_actor(grid, values, prop, opacity=0.5):
+    """What a user draws today for isosurfaces in a volume: vtkContourFilter
+    polygons of `values`, coloured by the volume's colour function, translucent."""
+    contour = vtk.vtkContourFilter()
+    contour.SetInputData(grid)
+    for k, v in enumerate(values):
+        contour.SetValue(k, v)
+    contour.ComputeNormalsOff()
+    contour.ComputeScalarsOn()
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(contour.GetOutputPort())
+    mapper.SetLookupTable(prop.GetRGBTransferFunction(0))
+    mapper.UseLookupTableScalarRangeOn()
+    mapper.ScalarVisibilityOn()
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetOpacity(opacity)
+    actor.GetProperty().LightingOff()
+    return actor
