@@ -138,6 +138,93 @@
         set it while the mouse moves). 1 turns the trade off; still renders are
         not affected.</Documentation>
       </DoubleVectorProperty>
+      <!-- Isosurfaces of the coloured array inside the volume. The stock
+           unstructured-grid volume representation has no isosurface, shade
+           or blend mode properties to share, so these are ours, with the
+           names, commands and domains of the image volume representation's
+           (UniformGridVolumeRepresentation): Python's IsosurfaceValues,
+           Shade and BlendMode work as they do for image data. -->
+      <IntVectorProperty name="IsosurfacesInVolume"
+                         label="Isosurfaces In Volume"
+                         command="SetIsosurfacesInVolume"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Draw the isosurfaces of the coloured array (the
+        Isosurfaces values) inside the volume, exactly and in depth order:
+        each ray integrates the volume up to a surface, composites the surface
+        (its colour from the colour map, opacity Isosurface Opacity) and
+        integrates the rest. No polygons are made.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetBlendMode"
+                         default_values="0"
+                         name="BlendMode"
+                         number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <!-- See vtkVolumeMapper::BlendModes -->
+          <Entry text="Composite" value="0" />
+          <Entry text="Isosurface" value="5" />
+        </EnumerationDomain>
+        <Documentation>Composite: the volume (with the isosurfaces when
+        Isosurfaces In Volume is on). Isosurface: the isosurfaces alone, as
+        the image volume representation draws them.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty animateable="1"
+                            command="SetIsosurfaceValue"
+                            label="Isosurfaces"
+                            name="IsosurfaceValues"
+                            number_of_elements="0"
+                            number_of_elements_per_command="1"
+                            repeat_command="1"
+                            set_number_command="SetNumberOfIsosurfaces"
+                            use_index="1">
+        <ArrayRangeDomain name="scalar_range">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+            <Property function="ArraySelection" name="ColorArrayName" />
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>The values of the isosurfaces (of the coloured array).
+        Values outside the array's range draw nothing.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="IsosurfacesInVolume" value="1" />
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="BlendMode" value="5" />
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="IsosurfaceOpacity"
+                            label="Isosurface Opacity"
+                            command="SetIsosurfaceOpacity"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="-1" max="1" />
+        <Documentation>Opacity of every isosurface; a negative value takes
+        the opacity function's value at each isosurface's value.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="IsosurfacesInVolume" value="1" />
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="BlendMode" value="5" />
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetShade"
+                         default_values="0"
+                         name="Shade"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Light the isosurfaces (Phong, the view's lights, the
+        cell's scalar gradient as the normal: flat per tetrahedron). The
+        volume itself is not lit.</Documentation>
+      </IntVectorProperty>
       <!-- end of PartialPreIntegrationRepresentation -->
     </RepresentationProxy>
 
@@ -172,6 +259,11 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" />
             <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
+            <Property name="IsosurfacesInVolume" />
+            <Property name="BlendMode" />
+            <Property name="IsosurfaceValues" />
+            <Property name="IsosurfaceOpacity" />
+            <Property name="Shade" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -204,6 +296,11 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" />
             <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
+            <Property name="IsosurfacesInVolume" />
+            <Property name="BlendMode" />
+            <Property name="IsosurfaceValues" />
+            <Property name="IsosurfaceOpacity" />
+            <Property name="Shade" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

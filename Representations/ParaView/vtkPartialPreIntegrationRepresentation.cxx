@@ -2,12 +2,14 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCellType.h"
+#include "vtkContourValues.h"
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartialPreIntegrationMapper.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVolumeProperty.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
 
 #include <cstring>
@@ -40,6 +42,27 @@ vtkPPIForwardSettingMacro(AttenuationConvention, int)
 vtkPPIForwardSettingMacro(DepthSortMode, int)
 vtkPPIForwardSettingMacro(ImageSampleDistance, double)
 vtkPPIForwardSettingMacro(InteractiveImageSampleDistance, double)
+vtkPPIForwardSettingMacro(IsosurfacesInVolume, bool)
+vtkPPIForwardSettingMacro(IsosurfaceOpacity, double)
+vtkPPIForwardSettingMacro(BlendMode, int)
+
+//------------------------------------------------------------------------------
+void vtkPartialPreIntegrationRepresentation::SetIsosurfaceValue(int i, double value)
+{
+  this->Property->GetIsoSurfaceValues()->SetValue(i, value);
+}
+
+//------------------------------------------------------------------------------
+void vtkPartialPreIntegrationRepresentation::SetNumberOfIsosurfaces(int number)
+{
+  this->Property->GetIsoSurfaceValues()->SetNumberOfContours(number);
+}
+
+//------------------------------------------------------------------------------
+void vtkPartialPreIntegrationRepresentation::SetShade(bool shade)
+{
+  this->Property->SetShade(shade);
+}
 
 //------------------------------------------------------------------------------
 vtkPartialPreIntegrationRepresentation::vtkPartialPreIntegrationRepresentation()

@@ -70,6 +70,25 @@ public:
   double GetImageSampleDistance();
   void SetInteractiveImageSampleDistance(double distance);
   double GetInteractiveImageSampleDistance();
+  void SetIsosurfacesInVolume(bool on);
+  bool GetIsosurfacesInVolume();
+  void SetIsosurfaceOpacity(double opacity);
+  double GetIsosurfaceOpacity();
+  void SetBlendMode(int mode);
+  int GetBlendMode();
+  ///@}
+
+  ///@{
+  /**
+   * The isosurface values and shading of the volume property, with the
+   * signatures of vtkImageVolumeRepresentation's (the stock "Isosurfaces" and
+   * "Shade" properties of image volumes): the mapper draws the surfaces with
+   * IsosurfacesInVolume on or BlendMode 5 (vtkVolumeMapper::ISOSURFACE_BLEND),
+   * lit when Shade is on.
+   */
+  void SetIsosurfaceValue(int i, double value);
+  void SetNumberOfIsosurfaces(int number);
+  void SetShade(bool shade);
   ///@}
 
   /**

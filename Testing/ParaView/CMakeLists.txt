@@ -62,3 +62,8 @@ endforeach ()
 # reads the opaque depth), as with the stock Volume representation.
 ppi_add_paraview_test(TestParaViewOpaqueGeometry "${PPI_PVPYTHON}" TestParaViewOpaqueGeometry.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+
+# Isosurfaces in the volume, turned on from ParaView (IsosurfaceValues,
+# IsosurfacesInVolume, Shade, BlendMode), against the exact reference.
+ppi_add_paraview_test(TestParaViewIsosurfaces "${PPI_PVPYTHON}" TestParaViewIsosurfaces.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
