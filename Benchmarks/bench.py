@@ -6,6 +6,11 @@ against the exact CPU reference (vtkPartialPreIntegrationReference). Writes
 OUT/results.json (schema in README.md), OUT/results.md, OUT/trade.png (error
 against frame time) and OUT/<scene>.png (exact | ours | VTK's | difference).
 
+With the real data, also an isosurface through Blunt Fin's flow drawn in the
+volume (ours, against the exact reference, and against what a user does
+today: contour polygons over VTK's projected tetrahedra): OUT/isosurface.json,
+isosurface.md and isosurface_bluntfin.png (--isosurface-only: that alone).
+
 --quick runs only the built-in scenes at small sizes and exits non-zero if a
 fact that must always hold fails (never a timing):
   * partial pre-integration's error is below the Average mode's on the
@@ -408,6 +413,141 @@ def scaling(frames, quick):
     return out
 
 
+ISOSURFACE_BLEND = 5  # vtkVolumeMapper::ISOSURFACE_BLEND
+
+
+def isosurface_scene(data, frames, outdir, size=512):
+    """An isosurface through Blunt Fin's flow (density 1.2, opacity 0.5, the
+    bluntfin scene's transfer function and view), unlit: ours with the surface
+    in the volume, lit, and alone (ISOSURFACE_BLEND), against the exact
+    reference drawing the same; and what a user does today, contour polygons
+    (vtkContourFilter, translucent, coloured by the colour map) with VTK's
+    projected tetrahedra or with ours for the volume, which VTK composites one
+    after the other (the translucent polygons first, the volume over them), so
+    the surface shows wholly behind the volume. Writes
+    OUT/isosurface_bluntfin.png: exact | ours | ours, lit | contour + VTK PT |
+    |contour + VTK PT - exact| x 4."""
+    value, opacity = 1.2, 0.5
+    grid = plot3d(data, "bluntfinxyz.bin", "bluntfinq.bin")
+    prop = tf_property(COOL_WARM(0.19, 4.98), [(0.2, 0), (0.87, 0.01), (1.3, 0.15), (2.6, 0.6), (5.0, 1.0)], 0.61)
+    S.set_isosurfaces(prop, [value])
+    w = h = size
+    print("\n== isosurface in the volume: bluntfin, density %g, opacity %g: %d tetrahedra, %dx%d" % (
+        value, opacity, grid.GetNumberOfCells(), w, h), flush=True)
+    sc = S.Scene(grid, prop, S.vtkPartialPreIntegrationMapper(), size=(w, h))
+    sc.default_view(40, 25, 1.2)
+    view_camera = vtk.vtkCamera()
+    view_camera.DeepCopy(sc.camera)
+
+    def exact(lit=False, blend=0):
+        ref = S.vtkPartialPreIntegrationReference()
+        ref.IsosurfacesInVolumeOn()
+        ref.SetIsosurfaceOpacity(opacity)
+        ref.SetBlendMode(blend)
+        prop.SetShade(lit)
+        out = vtk.vtkFloatArray()
+        t = time.perf_counter()
+        ref.Render(grid, prop, view_camera, w, h, out)  # lit: a headlight, as the renderer's
+        seconds = time.perf_counter() - t
+        prop.ShadeOff()
+        return S.vtk_to_numpy(out).reshape(h, w, 4).copy(), seconds
+
+    exact_img, exact_s = exact()
+    exact_lit, _ = exact(lit=True)
+    exact_alone, _ = exact(blend=ISOSURFACE_BLEND)
+    print("   exact reference: %.2f s" % exact_s, flush=True)
+    contour = S.contour_actor(grid, [value], prop, opacity)
+    t = time.perf_counter()
+    contour.GetMapper().Update()
+    contour_s = time.perf_counter() - t
+    triangles = contour.GetMapper().GetInput().GetNumberOfCells()
+    print("   vtkContourFilter: %.3f s, %d triangles" % (contour_s, triangles), flush=True)
+
+    def ours(surfaces=True, lit=False, blend=0):
+        def make():
+            m = S.vtkPartialPreIntegrationMapper()
+            m.SetIsosurfacesInVolume(surfaces and blend == 0)
+            m.SetIsosurfaceOpacity(opacity)
+            m.SetBlendMode(blend)
+            return m
+        return make
+    cases = [("ours, volume alone (no surface)", ours(False), None, False, False),
+             ("ours, surface in the volume", ours(), exact_img, False, False),
+             ("ours, surface in the volume, lit (headlight)", ours(lit=True), exact_lit, True, False),
+             ("ours, surface alone (ISOSURFACE_BLEND)", ours(blend=ISOSURFACE_BLEND), exact_alone, False, False),
+             ("contour polygons + VTK projected tetrahedra", vtk_pt, exact_img, False, True),
+             ("contour polygons + ours (volume alone)", ours(False), exact_img, False, True)]
+    rows, images = [], {"exact": exact_img[..., :3]}
+    for rname, make, reference, lit, polygons in cases:
+        use_mapper(sc, make(), grid)
+        prop.SetShade(lit)
+        if polygons:
+            sc.renderer.AddActor(contour)
+        sc.camera.DeepCopy(view_camera)
+        first, median = sc.render_timed(frames)
+        sc.camera.DeepCopy(view_camera)
+        sc.window.Render()
+        rgb, _ = sc.rgb()
+        row = {"renderer": rname, "first_frame_s": first, "median_frame_s": median, "frames": frames}
+        if reference is not None:
+            row["error_8bit_rgb"] = S.errors(S.window_rgba(rgb), reference[..., :3])
+        if rname.startswith("ours") and not polygons:
+            m = sc.mapper
+            if reference is not None:
+                row["error_float_rgba"] = S.float_errors(sc.float_image(), reference, grid, view_camera,
+                                                         values=[value])
+            row["pieces"] = int(m.GetNumberOfPiecesRendered())
+            row["cells"] = int(m.GetNumberOfCellsRendered())
+            row["isosurfaces"] = int(m.GetLastRenderIsosurfaces())
+        if polygons:
+            sc.renderer.RemoveActor(contour)
+        prop.ShadeOff()
+        rows.append(row)
+        images[rname] = rgb.astype(np.float64) / 255.0
+        e, f = row.get("error_8bit_rgb"), row.get("error_float_rgba")
+        print("   %-46s first %7.3f s  median %7.3f s%s%s" % (
+            rname, first, median,
+            "  max %.4f  rms %.5f  >1/255 %5.1f%%" % (e["max"], e["rms"], 100 * e["over_1_255"]) if e else "",
+            "  float max %.2e (%d ties, %d at the surface's edges on faces)" % (
+                f["max"], f["ties"], f["surface_ties"]) if f else ""),
+            flush=True)
+    use_mapper(sc, ours(False)(), grid)
+    vtk_way = images["contour polygons + VTK projected tetrahedra"]
+    strip = np.concatenate([images["exact"], images["ours, surface in the volume"],
+                            images["ours, surface in the volume, lit (headlight)"], vtk_way,
+                            np.clip(4 * np.abs(vtk_way - images["exact"]), 0, 1)], axis=1)
+    S.write_png(strip, os.path.join(outdir, "isosurface_bluntfin.png"))
+    return {"name": "bluntfin_isosurface", "tets": grid.GetNumberOfCells(), "size": [w, h],
+            "value": value, "opacity": opacity, "exact_seconds": exact_s, "contour_seconds": contour_s,
+            "contour_triangles": triangles, "renderers": rows}
+
+
+def isosurface_markdown(results):
+    iso = results["isosurface"]
+    lines = ["## Isosurface in the volume: bluntfin, density %g, opacity %g (%d tetrahedra, %dx%d; "
+             "exact reference %.1f s; vtkContourFilter %.2f s, %d triangles)" % (
+                 iso["value"], iso["opacity"], iso["tets"], iso["size"][0], iso["size"][1],
+                 iso["exact_seconds"], iso["contour_seconds"], iso["contour_triangles"]), "",
+             "Machine: %s, %s; date %s. Errors against the exact reference drawing the same (the surface "
+             "in the volume, lit, or alone), RGB of the 8-bit window image over black; ours also in float "
+             "(RGBA; ties left out: pixels whose ray passes within 1/128 pixel of a cell's footprint edge, "
+             "or of a curve where the isosurface meets a cell face, where float and double may disagree "
+             "on a cell or a crossing)." % (
+                 results["machine"]["cpu"], results["machine"]["gl_renderer"],
+                 results.get("isosurface_date", results["date"])), "",
+             "| renderer | first (s) | median (s) | max error | RMS error | > 1/255 | our float max | ties (at surface edges) | pieces / cells |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for r in iso["renderers"]:
+        e, f = r.get("error_8bit_rgb"), r.get("error_float_rgba")
+        lines.append("| %s | %.3f | %.3f | %s | %s | %s | %s | %s | %s |" % (
+            r["renderer"], r["first_frame_s"], r["median_frame_s"],
+            "%.4f" % e["max"] if e else "-", "%.5f" % e["rms"] if e else "-",
+            "%.1f%%" % (100 * e["over_1_255"]) if e else "-",
+            "%.2e" % f["max"] if f else "-", "%d (%d)" % (f["ties"], f["surface_ties"]) if f else "-",
+            "%d / %d" % (r["pieces"], r["cells"]) if "pieces" in r else "-"))
+    return "\n".join(lines) + "\n"
+
+
 def trade_plot(results, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -494,6 +634,8 @@ def markdown(results):
                   "| size | renderer | median (s) |", "|---|---|---|"]
         for r in results["scaling"]["image"]:
             lines.append("| %dx%d | %s | %.3f |" % (r["size"][0], r["size"][1], r["renderer"], r["median_frame_s"]))
+    if results.get("isosurface"):
+        lines += [""] + isosurface_markdown(results).rstrip("\n").split("\n")
     return "\n".join(lines) + "\n"
 
 
@@ -535,9 +677,23 @@ def main():
                     help="rerun only the scaling series into an existing results.json")
     ap.add_argument("--colormap-only", action="store_true",
                     help="rerun only the colour-map series into an existing results.json")
+    ap.add_argument("--isosurface-only", action="store_true",
+                    help="only the isosurface scene: OUT/isosurface.json, isosurface.md, isosurface_bluntfin.png")
     args = ap.parse_args()
     if args.replot:
         replot(args.out)
+        return 0
+    if args.isosurface_only:
+        os.makedirs(args.out, exist_ok=True)
+        results = {"date": time.strftime("%Y-%m-%d %H:%M"), "frames": args.frames,
+                   "machine": {"cpu": "%s, %d cores" % (platform.processor() or platform.machine(), os.cpu_count()),
+                               "gl_renderer": gl_renderer_string(), "vtk": vtk.vtkVersion.GetVTKVersion()}}
+        results["isosurface"] = isosurface_scene(args.data, args.frames, args.out)
+        with open(os.path.join(args.out, "isosurface.json"), "w") as f:
+            json.dump(results, f, indent=1)
+        with open(os.path.join(args.out, "isosurface.md"), "w") as f:
+            f.write("# Benchmark: an isosurface in the volume\n\n" + isosurface_markdown(results))
+        print("\nwrote %s/isosurface.json, isosurface.md, isosurface_bluntfin.png" % args.out)
         return 0
     if args.colormap_only or args.scaling_only:
         # rerun series into an existing results.json
@@ -564,6 +720,8 @@ def main():
         res = measure_scene(name, grid, prop, view, size, renderers, args.frames, args.out)
         res["extreme"] = extreme
         results["scenes"].append(res)
+    if not args.quick and os.path.isdir(args.data):
+        results["isosurface"] = isosurface_scene(args.data, args.frames, args.out)
     if not args.no_scaling:
         results["scaling"] = scaling(args.frames, args.quick)
         results["colormap"] = colormap_series(args.frames, args.quick)

@@ -300,23 +300,76 @@ def footprint_edge_distance(grid, camera, width, height, pixels):
 TIE_PIXELS = 1 / 128.0  # a cell's footprint edge this close to a pixel centre: a rasterisation tie
 
 
-def float_errors(img, exact, grid, camera, bound=1 / 1024.0):
+def float_errors(img, exact, grid, camera, bound=1 / 1024.0, values=()):
     """Our float image against the exact one: the worst error over the pixels
-    both cover that are no rasterisation tie, and the ties: pixels only one
-    covers, and pixels over `bound` where a cell's footprint edge passes within
-    TIE_PIXELS of the centre (the rasteriser and the exact intersection may
-    then disagree on that cell)."""
+    both cover that are no tie, and the ties: pixels only one covers, and
+    pixels over `bound` where a cell's footprint edge passes within TIE_PIXELS
+    of the centre (the rasteriser and the exact intersection may then disagree
+    on that cell) or, given the iso values drawn, where a curve along which an
+    isosurface meets a cell face does (the ray meets the surface on that face,
+    or grazes it there: float and double may disagree on which cell holds the
+    crossing, or whether the ray crosses at all; a whole surface layer is then
+    counted once more or once less)."""
     h, w = img.shape[:2]
     both = (img[..., 3] > 0) & (exact[..., 3] > 0)
     d = np.abs(img.astype(np.float64) - exact).max(axis=2)
     over = both & (d > bound)
     marked = [tuple(p) for p in np.argwhere(over)]
     near = np.zeros_like(over)
-    for (j, i), dist in zip(marked, footprint_edge_distance(grid, camera, w, h, marked) if marked else []):
-        near[j, i] = dist < TIE_PIXELS
-    return {"max": float(d[both & ~near].max(initial=0.0)),
-            "ties": int(((img[..., 3] > 0) != (exact[..., 3] > 0)).sum() + near.sum()),
-            "covered": int(both.sum())}
+    surface = np.zeros_like(over)
+    if marked:
+        for (j, i), dist in zip(marked, footprint_edge_distance(grid, camera, w, h, marked)):
+            near[j, i] = dist < TIE_PIXELS
+        if len(values):
+            for (j, i), dist in zip(marked, isosurface_edge_distance(grid, camera, w, h, values, marked)):
+                surface[j, i] = dist < TIE_PIXELS and not near[j, i]
+    return {"max": float(d[both & ~near & ~surface].max(initial=0.0)),
+            "ties": int(((img[..., 3] > 0) != (exact[..., 3] > 0)).sum() + near.sum() + surface.sum()),
+            "surface_ties": int(surface.sum()), "covered": int(both.sum())}
+
+
+def isosurface_edge_distance(grid, camera, width, height, values, pixels):
+    """For each (row, column) in `pixels`: the distance in pixels from the pixel
+    centre to the nearest curve (a segment per face) along which the
+    isosurface of one of `values` of the point scalars meets a cell face, in
+    the image the reference renders with `camera` at width x height."""
+    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
+    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+    pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    scalars = vtk_to_numpy(grid.GetPointData().GetScalars()).astype(np.float64)
+    tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    faces = np.concatenate([tets[:, [1, 2, 3]], tets[:, [0, 2, 3]], tets[:, [0, 1, 3]], tets[:, [0, 1, 2]]])
+    starts, ends = [], []
+    for v in values:
+        f = scalars[faces] - v  # faces x 3
+        cut = (f.min(axis=1) < 0) & (f.max(axis=1) > 0)
+        fc, ids = f[cut], faces[cut]
+        ends_on_edges = []
+        for a, b in ((0, 1), (1, 2), (2, 0)):
+            crosses = fc[:, a] * fc[:, b] < 0
+            t = np.where(crosses, fc[:, a] / np.where(crosses, fc[:, a] - fc[:, b], 1.0), np.nan)
+            ends_on_edges.append(pts[ids[:, a]] + t[:, None] * (pts[ids[:, b]] - pts[ids[:, a]]))
+        e = np.stack(ends_on_edges, axis=1)  # faces x 3 edges x 3, NaN where the edge is not crossed
+        ok = ~np.isnan(e[..., 0])
+        two = ok.sum(axis=1) == 2  # a corner exactly at the value: the curve ends there (left out)
+        first = np.argmax(ok, axis=1)
+        second = 2 - np.argmax(ok[:, ::-1], axis=1)
+        rows = np.arange(len(e))
+        starts.append(e[rows, first][two])
+        ends.append(e[rows, second][two])
+    a3, b3 = np.concatenate(starts), np.concatenate(ends)
+
+    def project(x):
+        h = np.c_[x, np.ones(len(x))] @ M.T
+        return (h[:, :2] / h[:, 3:4] + 1.0) * 0.5 * np.array([width, height]) - 0.5
+    a, e = project(a3), project(b3) - project(a3)
+    ee = np.maximum((e * e).sum(axis=1), 1e-300)
+    out = []
+    for j, i in pixels:
+        p = np.array([i, j], float)
+        t = np.clip(((p - a) * e).sum(axis=1) / ee, 0.0, 1.0)
+        out.append(float(np.sqrt((((a + t[:, None] * e) - p) ** 2).sum(axis=1)).min(initial=np.inf)))
+    return out
 
 
 def set_isosurfaces(prop, values):
