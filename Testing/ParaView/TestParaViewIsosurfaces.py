@@ -73,7 +73,7 @@ def against_reference(what, lights=None, blend=0):
     camera = view_object.GetActiveCamera()
     reference.Render(grid, prop, camera, w, h, out)
     exact = vtk_to_numpy(out).reshape(h, w, 4).copy()
-    e = S.float_errors(ours, exact, grid, camera)
+    e = S.float_errors(ours, exact, grid, camera, values=VALUES)
     check(e["max"] <= 1 / 1024.0 and e["ties"] <= max(2, 0.01 * e["covered"]),
           "%s: float max %.2e against the exact reference (%d ties of %d px)"
           % (what, e["max"], e["ties"], e["covered"]))

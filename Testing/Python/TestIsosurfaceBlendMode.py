@@ -2,7 +2,8 @@
 alone (no volume between them), with IsosurfacesInVolume off: two surfaces of
 a random Delaunay mesh, opacity 0.6 and from the scalar opacity function
 (IsosurfaceOpacity < 0), within 1/1024 (float) of the exact reference drawing
-the surfaces alone on every pixel both cover that is no rasterisation tie;
+the surfaces alone on every pixel both cover that is no tie
+(ppi_scenes.float_errors);
 only the pieces that carry a surface are drawn (fewer than the cells); rays
 that meet no surface stay transparent; back to the composite blend mode the
 image is the volume's again, bit for bit.
@@ -43,7 +44,7 @@ for opacity in (0.6, -1.0):
     out = vtk.vtkFloatArray()
     reference.Render(grid, prop, sc.camera, W, H, out)
     exact = S.vtk_to_numpy(out).reshape(H, W, 4).copy()
-    e = S.float_errors(ours, exact, grid, sc.camera)
+    e = S.float_errors(ours, exact, grid, sc.camera, values=VALUES)
     pieces, cells = mapper.GetNumberOfPiecesRendered(), mapper.GetNumberOfCellsRendered()
     check(mapper.GetLastRenderIsosurfaces() == 2 and e["max"] <= 1 / 1024.0
           and e["ties"] <= max(2, 0.01 * e["covered"]) and 0 < pieces < cells,

@@ -5,8 +5,8 @@ back lights and a headlight), and a coloured scene light that is positional
 (lit as a directional light from its position to its focal point, with one
 warning). Each: GetLastRenderLights() is the number of lights, the float
 image is within 1/1024 of the exact reference lit by the same lights (the CPU
-evaluation of the same shading) on every pixel both cover that is no
-rasterisation tie, and lighting changes the image (by more than 0.05 against
+evaluation of the same shading) on every pixel both cover that is no tie
+(ppi_scenes.float_errors), and lighting changes the image (by more than 0.05 against
 the unlit surfaces). Shade off again: the unlit image, bit for bit.
 Usage: TestIsosurfaceLighting.py [TEMPDIR]"""
 import os
@@ -28,7 +28,8 @@ prop.SetAmbient(0.15)
 prop.SetDiffuse(0.75)
 prop.SetSpecular(0.4)
 prop.SetSpecularPower(20)
-S.set_isosurfaces(prop, [0.45, 0.62])
+VALUES = [0.45, 0.62]
+S.set_isosurfaces(prop, VALUES)
 warnings = []
 
 
@@ -83,7 +84,7 @@ for name, lights in (("headlight", headlight), ("light kit", light_kit), ("posit
     out = vtk.vtkFloatArray()
     reference.Render(grid, prop, sc.camera, W, H, out)
     exact = S.vtk_to_numpy(out).reshape(H, W, 4).copy()
-    e = S.float_errors(lit, exact, grid, sc.camera)
+    e = S.float_errors(lit, exact, grid, sc.camera, values=VALUES)
     effect = float(np.abs(lit - unlit).max())
     warned = len(warnings) - before
     check(used == expected and e["max"] <= 1 / 1024.0 and e["ties"] <= max(2, 0.01 * e["covered"])

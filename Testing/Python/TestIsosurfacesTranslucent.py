@@ -1,8 +1,9 @@
 """Two translucent isosurfaces inside a volume (a random Delaunay mesh): the
 mapper draws both (GetLastRenderIsosurfaces), in depth order with the volume,
 and its float image is within 1/1024 of the exact reference on every pixel
-both cover that is no rasterisation tie (at most 1% ties), in perspective and
-parallel projection, from two sides; the surfaces change the image (by more
+both cover that is no tie (ppi_scenes.float_errors: within 1/128 pixel of a
+cell's footprint edge or of a curve where a surface meets a cell face; at most
+1% ties), in perspective and parallel projection, from two sides; the surfaces change the image (by more
 than 0.1). What a user does today (vtkContourFilter polygons of the same
 values, translucent, over vtkOpenGLProjectedTetrahedraMapper) is measured
 against the same exact picture for the record. Writes
@@ -45,7 +46,7 @@ for parallel in (False, True):
         out = vtk.vtkFloatArray()
         reference.Render(grid, prop, sc.camera, W, H, out)
         exact = S.vtk_to_numpy(out).reshape(H, W, 4).copy()
-        e = S.float_errors(ours, exact, grid, sc.camera)
+        e = S.float_errors(ours, exact, grid, sc.camera, values=VALUES)
         mapper.IsosurfacesInVolumeOff()
         sc.window.Render()
         effect = float(np.abs(sc.float_image() - ours).max())
