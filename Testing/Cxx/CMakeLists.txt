@@ -21,6 +21,7 @@ set_tests_properties(TestPieceOrder PROPERTIES LABELS "core")
 # Rendering tests: one driver, one ctest each (need an OpenGL context: xvfb-run).
 set(ppi_render_tests
   TestSingleTetrahedron.cxx
+  TestIsosurfaceSingleTetrahedron.cxx
   TestPartialPreIntegrationImage.cxx
   TestBaselineRejectsWrongImages.cxx
   TestBadInput.cxx)
@@ -43,7 +44,8 @@ set(ppi_baseline_dir "${CMAKE_SOURCE_DIR}/Data/Baseline")
 set(ppi_bad_input_cases
   EmptyGrid NoScalars MissingNamedArray NonFiniteScalars DegenerateCells Hexahedra
   LargeOffsetTinyCells ZeroUnitDistance EmptyOpacityFunction OneNodeTransferFunctions
-  WindowResize TwoWindows ReleaseGraphicsResources)
+  WindowResize TwoWindows ReleaseGraphicsResources IsosurfaceOutOfRange IsosurfaceNaN
+  IsosurfaceCellScalars)
 set(ppi_render_test_names "")
 foreach (test IN LISTS ppi_render_tests)
   get_filename_component(name "${test}" NAME_WE)

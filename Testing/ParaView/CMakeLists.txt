@@ -83,3 +83,8 @@ if (PPI_PVSERVER)
     "${ppi_pv_temp}")
   set_tests_properties(TestParaViewClientServer PROPERTIES TIMEOUT 400)
 endif ()
+
+# Isosurfaces in the volume, turned on from ParaView (IsosurfaceValues,
+# IsosurfacesInVolume, Shade, BlendMode), against the exact reference.
+ppi_add_paraview_test(TestParaViewIsosurfaces "${PPI_PVPYTHON}" TestParaViewIsosurfaces.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
