@@ -2,12 +2,13 @@
 
 Import with /usr/bin/python3 after `. build/env.sh`.
 """
+import bisect
 import os
 import time
 
 import numpy as np
 import vtk
-from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 from partialpreintegration import (vtkPartialPreIntegrationMapper,
                                    vtkPartialPreIntegrationReference)
@@ -169,7 +170,6 @@ def write_png(array, path):
     h, w, c = a.shape
     img = vtk.vtkImageData()
     img.SetDimensions(w, h, 1)
-    from vtkmodules.util.numpy_support import numpy_to_vtk
     img.GetPointData().SetScalars(numpy_to_vtk(a.reshape(-1, c), deep=True))
     writer = vtk.vtkPNGWriter()
     writer.SetFileName(path)
@@ -256,3 +256,192 @@ def nonconvex_mesh(n_points=2000, seed=7):
     out = vtk.vtkUnstructuredGrid()
     out.DeepCopy(extract.GetOutput())
     return out
+
+
+def _colour_at(ctf, x, rgb):
+    """The colour function's continuous value at x: vtkColorTransferFunction's
+    GetTable (not virtual), which a vtkDiscretizableColorTransferFunction does
+    not override, so it is the function under the bands (as VTK's GPU ray
+    caster samples it), in the function's colour space and scale."""
+    ctf.GetTable(x, x, 1, rgb)
+    return rgb
+
+
+class _Tabulated:
+    """f(x) from one dense GetTable call per interval between nodes, linear in
+    the function's parameter between the samples. For Lab/CIEDE2000, whose
+    every GetTable call first builds the shortest path between the two node
+    colours (about 0.1 s), so that a point evaluation per sample is too slow."""
+
+    def __init__(self, ctf, to_u, samples=1 << 14):
+        self.ctf, self.to_u = ctf, to_u
+        node = [0.0] * 6
+        self.nodes = []
+        for i in range(ctf.GetSize()):
+            ctf.GetNodeValue(i, node)
+            self.nodes.append(node[0])
+        self.tables = {}
+        self.samples = samples
+
+    def __call__(self, x, rgb):
+        nodes = self.nodes
+        if x <= nodes[0] or x >= nodes[-1] or x in nodes:
+            return _colour_at(self.ctf, x, rgb)
+        j = bisect.bisect_right(nodes, x)
+        a, b = nodes[j - 1], nodes[j]
+        if j not in self.tables:
+            table = [0.0] * (3 * (self.samples + 1))
+            self.ctf.GetTable(a, b, self.samples + 1, table)
+            self.tables[j] = np.array(table).reshape(-1, 3)
+        table = self.tables[j]
+        ua, ub = self.to_u(a), self.to_u(b)
+        t = (self.to_u(x) - ua) / (ub - ua) * self.samples
+        k = min(int(t), self.samples - 1)
+        w = t - k
+        v = (1 - w) * table[k] + w * table[k + 1]
+        rgb[0], rgb[1], rgb[2] = float(v[0]), float(v[1]), float(v[2])
+        return rgb
+
+
+def continuous_property(prop, data_range, colour_tolerance=5e-6, opacity_tolerance=2e-7,
+                        grid=16):
+    """The truth for prop's continuous transfer function over data_range: a new
+    property whose colour is an RGB, linear-scale vtkColorTransferFunction and
+    whose opacity is a plain vtkPiecewiseFunction, both with nodes sampled from
+    prop's own evaluation (colour: vtkColorTransferFunction::GetTable, the
+    continuous function in its colour space and scale, also under the bands of
+    a discretized function; opacity: vtkPiecewiseFunction::GetValue, midpoint,
+    sharpness and log scale included, clamped to [0, 1]). The exact reference
+    integrates that piecewise-linear function node by node, so its image is
+    the integral of prop's function to within the interpolation error below.
+
+    Sampling, independent of the mapper's conversion: a uniform grid of `grid`
+    steps over the range in the function's parameter (log10 x for a log
+    scale), plus every node of both functions; each step is bisected until the
+    straight line between its ends (linear in x, as the reference integrates
+    it) is within colour_tolerance (each channel) and opacity_tolerance of the
+    function at 7 interior points, or until it is as narrow as the doubles
+    allow (a jump: a step colour, sharpness 1). A Lab/CIEDE2000 function is
+    evaluated through one table of 16385 samples per interval between its
+    nodes (each GetTable call first finds the CIEDE2000 path, about 0.1 s);
+    the table's error, measured at 12 points against GetTable, is added to
+    stats["colour"]. Returns (property, stats):
+    stats["nodes"], stats["jumps"], stats["colour"] and stats["opacity"] (the
+    largest deviations accepted) and stats["bound"](length, unit) (see
+    truth_error_bound)."""
+    ctf = prop.GetRGBTransferFunction(0)
+    pwf = prop.GetScalarOpacity(0)
+    lo, hi = float(data_range[0]), float(data_range[1])
+    log = lo > 0 and (ctf.GetScale() == vtk.VTK_CTF_LOG10 or bool(pwf.GetUseLogScale()))
+    to_u = np.log10 if log else (lambda x: x)
+    from_u = (lambda u: 10.0 ** u) if log else (lambda u: u)
+    if ctf.GetColorSpace() == vtk.VTK_CTF_LAB_CIEDE2000:
+        # its tables are uniform in the colour function's own parameter
+        colour_log = ctf.GetScale() == vtk.VTK_CTF_LOG10 and ctf.GetRange()[0] > 0
+        colour = _Tabulated(ctf, np.log10 if colour_log else (lambda x: x))
+    else:
+        colour = lambda x, rgb: _colour_at(ctf, x, rgb)  # noqa: E731
+    rgb = [0.0] * 3
+
+    def f(x):
+        colour(x, rgb)
+        return np.array([rgb[0], rgb[1], rgb[2], min(1.0, max(0.0, pwf.GetValue(x)))])
+
+    breaks = {lo, hi}
+    node = [0.0] * 6
+    for i in range(ctf.GetSize()):
+        ctf.GetNodeValue(i, node)
+        breaks.add(node[0])
+    breaks.update(ctf.GetRange())
+    node = [0.0] * 4
+    for i in range(pwf.GetSize()):
+        pwf.GetNodeValue(i, node)
+        breaks.add(node[0])
+    breaks = sorted(b for b in breaks if lo <= b <= hi)
+    tol = np.array([colour_tolerance] * 3 + [opacity_tolerance])
+    out = [(lo, f(lo))]
+    stats = {"jumps": 0, "colour": 0.0, "opacity": 0.0}
+
+    def refine(a, fa, b, fb):
+        stack = [(a, fa, b, fb)]
+        while stack:
+            a, fa, b, fb = stack.pop()
+            ua, ub = to_u(a), to_u(b)
+            dev = np.zeros(4)
+            for k in range(1, 8):
+                x = from_u(ua + (ub - ua) * k / 8.0)
+                if a < x < b:
+                    w = (x - a) / (b - a)
+                    dev = np.maximum(dev, np.abs(f(x) - ((1 - w) * fa + w * fb)))
+            m = from_u(0.5 * (ua + ub))
+            if not (a < m < b):  # adjacent doubles: a jump if the ends differ
+                stats["jumps"] += int((np.abs(fb - fa) > tol).any())
+                out.append((b, fb))
+                continue
+            if (dev <= tol).all():
+                stats["colour"] = max(stats["colour"], float(dev[:3].max()))
+                stats["opacity"] = max(stats["opacity"], float(dev[3]))
+                out.append((b, fb))
+                continue
+            fm = f(m)
+            stack.append((m, fm, b, fb))  # popped second: nodes stay in order
+            stack.append((a, fa, m, fm))
+
+    ulo, uhi = to_u(lo), to_u(hi)
+    for a, b in zip(breaks[:-1], breaks[1:]):
+        ua, ub = to_u(a), to_u(b)
+        n = max(4, int(np.ceil(grid * (ub - ua) / (uhi - ulo))))
+        xs = [a] + [from_u(ua + (ub - ua) * k / n) for k in range(1, n)] + [b]
+        for p, q in zip(xs[:-1], xs[1:]):
+            if q > p:
+                refine(p, out[-1][1], q, f(q))
+    if isinstance(colour, _Tabulated):
+        # the tables' own error, at points between their samples
+        rng = np.random.default_rng(0)
+        exact, tabulated = [0.0] * 3, [0.0] * 3
+        for x in from_u(rng.uniform(to_u(lo), to_u(hi), 12)):
+            _colour_at(ctf, x, exact)
+            colour(x, tabulated)
+            stats["colour"] = max(stats["colour"], colour_tolerance +
+                                  max(abs(p - q) for p, q in zip(exact, tabulated)))
+    truth = vtk.vtkVolumeProperty()
+    c = vtk.vtkColorTransferFunction()  # RGB, linear, clamped: the nodes as they are
+    c.AllowDuplicateScalarsOn()  # (they are not: the bulk insertion needs it)
+    c.AddRGBPoints(numpy_to_vtk(np.array([x for x, _ in out]), deep=True),
+                   numpy_to_vtk(np.array([v[:3] for _, v in out]), deep=True))
+    o = vtk.vtkPiecewiseFunction()
+    o.FillFromDataPointer(len(out), [t for x, v in out for t in (x, v[3])])
+    truth.SetColor(c)
+    truth.SetScalarOpacity(o)
+    truth.SetScalarOpacityUnitDistance(prop.GetScalarOpacityUnitDistance())
+    truth.SetInterpolationTypeToLinear()
+    truth.ShadeOff()
+    stats["nodes"] = len(out)
+    stats["bound"] = lambda length, unit: truth_error_bound(stats["colour"], stats["opacity"],
+                                                            length, unit)
+    return truth, stats
+
+
+def truth_error_bound(colour_error, opacity_error, length, unit):
+    """How far an image of a function within colour_error and opacity_error of
+    another (every scalar) can be from that other's image, rays at most
+    `length` long in the volume, tau = opacity / unit: the premultiplied colour
+    is the integral of c tau T (T the transmittance), a weighted mean of c with
+    weights summing to the alpha (<= 1), so a colour error moves it by at most
+    colour_error; tau moves by at most opacity_error / unit, its integral along
+    the ray, D, by at most opacity_error * length / unit, which moves the alpha
+    (1 - exp(-integral)) by at most D and the colour by at most 2 D."""
+    return colour_error + 2.0 * opacity_error * length / unit
+
+
+def exact_image(scene, prop, array=None):
+    """The exact reference image of scene's grid and camera with `prop` (e.g.
+    continuous_property's truth) instead of the scene's property."""
+    w, h = scene.window.GetSize()
+    out = vtk.vtkFloatArray()
+    ref = vtkPartialPreIntegrationReference()
+    if array:
+        ref.SetArrayName(array)
+    if not ref.Render(scene.grid, prop, scene.camera, w, h, out):
+        raise RuntimeError("reference failed")
+    return vtk_to_numpy(out).reshape(h, w, 4).copy()
