@@ -62,3 +62,8 @@ endforeach ()
 # reads the opaque depth), as with the stock Volume representation.
 ppi_add_paraview_test(TestParaViewOpaqueGeometry "${PPI_PVPYTHON}" TestParaViewOpaqueGeometry.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+
+# Every colour-map preset ParaView ships, as its continuous function.
+ppi_add_paraview_test(TestParaViewPresets "${PPI_PVPYTHON}" TestParaViewPresets.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+set_tests_properties(TestParaViewPresets PROPERTIES TIMEOUT 300)
