@@ -4,6 +4,33 @@ add_executable(ppi-render
   ppiRenderInput.cxx
   ppiRenderLog.cxx
   ppiRenderTransferFunction.cxx)
+
+# ParaView's colour-map presets, embedded: ppi-render --preset takes their
+# names without ParaView at run time (the render machine's pack has no data
+# files). They are written at build time by the ParaView the build uses, so
+# they are that version's, and not kept in the sources; a build without
+# ParaView (PPI_WITH_PARAVIEW OFF) has ppi-render's own presets only.
+if (PPI_WITH_PARAVIEW)
+  find_program(PPI_PVPYTHON pvpython REQUIRED)
+  set(PPI_PARAVIEW_PRESETS_JSON "${CMAKE_CURRENT_BINARY_DIR}/ParaViewPresets.json"
+    CACHE INTERNAL "ParaView's presets, as ppi-render embeds them")
+  add_custom_command(
+    OUTPUT  "${PPI_PARAVIEW_PRESETS_JSON}"
+    COMMAND "${CMAKE_COMMAND}" -E env --unset=PV_PLUGIN_PATH
+            "${PPI_PVPYTHON}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/paraview-presets.py"
+            "${PPI_PARAVIEW_PRESETS_JSON}"
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/paraview-presets.py"
+    COMMENT "ParaView's colour-map presets for ppi-render")
+  vtk_encode_string(
+    INPUT         "${PPI_PARAVIEW_PRESETS_JSON}"
+    NAME          ppiParaViewPresets
+    HEADER_OUTPUT ppi_presets_header
+    SOURCE_OUTPUT ppi_presets_source
+    BINARY NUL_TERMINATE)
+  target_sources(ppi-render PRIVATE "${ppi_presets_source}" "${ppi_presets_header}")
+  target_include_directories(ppi-render PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+  target_compile_definitions(ppi-render PRIVATE PPI_PARAVIEW_PRESETS)
+endif ()
 ppi_link_gl_redirect(ppi-render) # first: lets --context osmesa work
 target_link_libraries(ppi-render PRIVATE
   PartialPreIntegration::vtkPartialPreIntegration

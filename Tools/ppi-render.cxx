@@ -65,6 +65,7 @@ struct Options
   double Azimuth = 0, Elevation = 0, Zoom = 1;
   int Frames = 5;
   bool Quiet = false;
+  bool ListPresets = false;
   std::vector<std::pair<std::string, std::string>> MapperSettings; // flag, value
 };
 
@@ -287,14 +288,19 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
       } },
     { "Transfer function",
       {
-        { "--tf", "FILE.json", "transfer function file (format below)",
+        { "--tf", "FILE.json",
+          "transfer function file: the format below, or a preset exported from ParaView's Color "
+          "Map Editor",
           [](Options& o, const std::string&, const std::string& v) {
             o.TransferFunctionFile = v;
           } },
-        { "--preset", "NAME", "a named transfer function (below; default cool-warm)",
+        { "--preset", "NAME",
+          "a named transfer function: ppi-render's (below; default cool-warm) or any of "
+          "ParaView's (--list-presets), e.g. \"Cool to Warm\"",
           [](Options& o, const std::string&, const std::string& v) { o.Preset = v; } },
         { "--tf-range", "LO,HI",
-          "data range a preset or normalized JSON function spans (default: the array's range)",
+          "data range a preset or normalized JSON function spans (default: the array's range); "
+          "a ParaView file is rescaled onto it as ParaView's ApplyPreset does",
           [](Options& o, const std::string& f, const std::string& v) {
             Numbers(f, v, 2, o.TFRange);
             if (!(o.TFRange[0] < o.TFRange[1]))
@@ -421,10 +427,19 @@ void PrintHelp()
   }
   std::printf("\n");
   row("-h, --help", nullptr, "this text");
+  row("--list-presets", nullptr, "the preset names, ppi-render's and ParaView's, one a line");
   std::printf("\nPresets (normalized: they span the array's range, or --tf-range):\n");
   for (const std::string& p : ppirender::PresetNames())
   {
     std::printf("  %s\n", p.c_str());
+  }
+  const size_t paraview = ppirender::ParaViewPresetNames().size();
+  if (paraview)
+  {
+    std::printf("  and ParaView's %zu presets (--list-presets; categorical ones do not apply),\n"
+                "  rescaled as ParaView's ApplyPreset does, with ParaView's default opacity\n"
+                "  (a ramp from 0 to 1) where the preset has none\n",
+      paraview);
   }
   std::printf(
     "\nTransfer-function JSON (--tf): one object; \"color\" and \"opacity\" are required:\n"
@@ -435,8 +450,12 @@ void PrintHelp()
     "                                      or the data range); false: x are data values\n"
     "    \"range\": [lo, hi],               only with \"normalized\": true\n"
     "    \"unit_distance\": 0.61,           as --unit-distance (the option wins)\n"
-    "    \"color_space\": \"rgb\"             rgb | lab | hsv | diverging\n"
+    "    \"color_space\": \"rgb\"             rgb | lab | hsv | diverging | ciede2000 | step\n"
     "  }\n"
+    "or ParaView's preset format (a list of one object, as its Color Map Editor exports):\n"
+    "  \"RGBPoints\" [x, r, g, b, ...], \"ColorSpace\" (RGB, HSV, Lab, Diverging, Lab/CIEDE2000,\n"
+    "  Step), \"HSVWrap\", \"UseLogScale\", \"Points\" [x, opacity, midpoint, sharpness, ...],\n"
+    "  above/below-range colours; its values are used as they are (--tf-range rescales them)\n"
     "\nOutput: lines 'context: ...', 'input: ...', 'transfer function: ...', 'first frame: T ms'\n"
     "(upload, shader compilation and the Psi table included), 'median of N frames: T ms\n"
     "(min, max)', 'wrote OUT.png'. Each frame is timed to glFinish.\n"
@@ -470,9 +489,10 @@ Options Parse(int argc, char* argv[], bool& help)
       positional.push_back(arg);
       continue;
     }
-    if (arg == "-h" || arg == "--help")
+    if (arg == "-h" || arg == "--help" || arg == "--list-presets")
     {
       help = true;
+      o.ListPresets = arg == "--list-presets";
       return o;
     }
     const size_t eq = arg.find('=');
@@ -692,7 +712,18 @@ int Run(const Options& o)
   std::string tfSummary;
   vtkSmartPointer<vtkVolumeProperty> property = ppirender::MakeVolumeProperty(spec, input.Range,
     o.HasTFRange ? o.TFRange : nullptr, o.UnitDistance, diagonal > 0 ? diagonal / 20 : 1,
-    tfSummary);
+    tfSummary, error);
+  if (!property)
+  {
+    return fail(error);
+  }
+  for (const std::string& w : spec.Warnings)
+  {
+    if (!o.Quiet)
+    {
+      std::fprintf(stderr, "%s: warning: %s\n", Program, w.c_str());
+    }
+  }
 
   vtkSmartPointer<vtkRenderWindow> window;
   window.TakeReference(vtkPartialPreIntegrationHeadlessWindow::NewRenderWindow(o.Context.c_str()));
@@ -876,6 +907,18 @@ int main(int argc, char* argv[])
     options = Parse(argc, argv, help);
     if (help)
     {
+      if (options.ListPresets)
+      {
+        for (const std::string& p : ppirender::PresetNames())
+        {
+          std::printf("%s\n", p.substr(0, p.find(':')).c_str());
+        }
+        for (const std::string& p : ppirender::ParaViewPresetNames())
+        {
+          std::printf("%s\n", p.c_str());
+        }
+        return 0;
+      }
       PrintHelp();
       return 0;
     }
