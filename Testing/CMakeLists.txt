@@ -78,6 +78,26 @@ ppi_add_render_test(TestPPIRenderLegacyVTK auto "${PPI_DATA_DIR}/tetraMesh.vtk" 
   --frames 0 --preset viridis)
 ppi_add_render_test(TestPPIRenderExodus auto "${PPI_DATA_DIR}/disk_out_ref.ex2" --array Temp
   --size 160 --frames 0 --elevation 60 --preset hot)
+# ParaView's presets (embedded in ppi-render when the build has ParaView): one
+# by name on real data, and, exactly, one by name and files exported from
+# ParaView's Color Map Editor (as they are, and rescaled by --tf-range)
+if (PPI_WITH_PARAVIEW)
+  ppi_add_render_test(TestPPIRenderParaViewPreset auto "${PPI_DATA_DIR}/disk_out_ref.ex2"
+    --array Temp --size 160 --frames 0 --elevation 60 --preset "Black-Body Radiation")
+  function (ppi_add_render_exact_test name)
+    add_test(NAME ${name} COMMAND "${Python3_EXECUTABLE}" "${ppi_render_test}" exact
+      $<TARGET_FILE:ppi-render> "${ppi_render_out}" ${name} "${PPI_PARAVIEW_PRESETS_JSON}" ${ARGN})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ppi_python_env}"
+      LABELS "render;headless;ppi-render")
+  endfunction ()
+  ppi_add_render_exact_test(TestPPIRenderParaViewPresetExact --preset "Cool to Warm" --array s
+    --unit-distance 0.3)
+  ppi_add_render_exact_test(TestPPIRenderParaViewExportExact
+    --tf "${ppi_tf_dir}/paraview-lab-log-export.json" --array s10 --unit-distance 0.3)
+  ppi_add_render_exact_test(TestPPIRenderParaViewExportRescaledExact
+    --tf "${ppi_tf_dir}/paraview-lab-log-export.json" --tf-range 0.4,0.9 --array s
+    --unit-distance 0.3)
+endif ()
 add_test(NAME TestPPIRenderErrors COMMAND "${Python3_EXECUTABLE}" "${ppi_render_test}" errors
   $<TARGET_FILE:ppi-render> "${ppi_render_out}/errors" "${PPI_DATA_DIR}")
 set_tests_properties(TestPPIRenderErrors PROPERTIES ENVIRONMENT "${ppi_python_env}"
