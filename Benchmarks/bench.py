@@ -283,34 +283,73 @@ def measure_scene(name, grid, prop, view, size, renderers, frames, outdir):
             "renderers": rows}
 
 
+# ParaView's default colour map, "Cool to Warm" (its preset: Diverging), over [0, 1]
+COOL_TO_WARM = [(0.0, 0.231373, 0.298039, 0.752941), (0.5, 0.865003, 0.865003, 0.865003),
+                (1.0, 0.705882, 0.0156863, 0.14902)]
+
+
+def colormap_maps(quick):
+    """(label, colour nodes as (t, r, g, b) over [0, 1], colour space, scale): the
+    smooth RGB maps of 4..256 nodes, and ParaView's default Cool to Warm in its
+    Diverging space and on a log10 scale, each beside the same nodes in RGB on
+    a linear scale (what the colour space and the scale cost)."""
+    maps = []
+    for nodes in ([4, 256] if quick else [4, 16, 64, 256]):
+        ts = [i / (nodes - 1.0) for i in range(nodes)]
+        maps.append(("smooth RGB", [(t, 0.27 + 0.7 * t * t, 0.1 + 0.8 * np.sin(1.5 * t),
+                                     0.33 + 0.3 * np.cos(3 * t)) for t in ts], "RGB", "linear"))
+    maps += [("Cool to Warm, its nodes in RGB", COOL_TO_WARM, "RGB", "linear"),
+             ("Cool to Warm (Diverging)", COOL_TO_WARM, "Diverging", "linear"),
+             ("Cool to Warm nodes in RGB, log10", COOL_TO_WARM, "RGB", "log10"),
+             ("Cool to Warm (Diverging), log10", COOL_TO_WARM, "Diverging", "log10")]
+    return maps
+
+
 def colormap_series(frames, quick):
-    """Colour maps of many smooth nodes (as ParaView's presets have): the wavelet at
-    1024x768 with its opacity function and a colour map of 2..256 nodes."""
+    """Colour maps as ParaView's presets have them, on the wavelet at 1024x768 with its
+    opacity function: frame time (ours and VTK's projected tetrahedra, the same run),
+    the pieces ours draws (cells cut by the nodes where the function bends: what a
+    non-RGB space or a log scale costs), and the error of both against the exact
+    integral of the continuous function (ppi_scenes.continuous_property, within
+    1e-4 in colour: 8-bit errors are what is compared)."""
     out = []
     n = 13 if quick else 26
     grid = S.wavelet(n)
-    for nodes in ([4, 256] if quick else [4, 16, 64, 256]):
+    lo, hi = grid.GetPointData().GetScalars().GetRange()
+    for label, nodes, space, scale in colormap_maps(quick):
         prop = S.wavelet_property(unit_distance=1.0)
         cmap = prop.GetRGBTransferFunction(0)
         cmap.RemoveAllPoints()
-        for i in range(nodes):
-            t = i / (nodes - 1.0)
-            cmap.AddRGBPoint(37 + 240 * t, 0.27 + 0.7 * t * t, 0.1 + 0.8 * np.sin(1.5 * t), 0.33 + 0.3 * np.cos(3 * t))
+        for t, r, g, b in nodes:
+            cmap.AddRGBPoint(37 + 240 * t, r, g, b)
+        getattr(cmap, "SetColorSpaceTo" + space)()
+        if scale == "log10":
+            cmap.SetScaleToLog10()
         sc = S.Scene(grid, prop, ours(1)(), size=(256, 192) if quick else (1024, 768))
         sc.default_view()
-        exact = sc.exact()
+        truth, stats = S.continuous_property(prop, (lo, hi), colour_tolerance=1e-4,
+                                             opacity_tolerance=1e-5)
+        t = time.perf_counter()
+        exact = S.exact_image(sc, truth)
+        exact_s = time.perf_counter() - t
         for rname, make in [("ours partial pre-integration", ours(1)), ("VTK projected tetrahedra", vtk_pt)]:
             use_mapper(sc, make(), grid)
             sc.default_view()
             first, median = sc.render_timed(frames)
             rgb, _ = sc.rgb()
-            row = {"renderer": rname, "tets": grid.GetNumberOfCells(), "colour_nodes": nodes,
-                   "median_frame_s": median, "error_8bit_rgb": S.errors(S.window_rgba(rgb), exact[..., :3])}
+            row = {"renderer": rname, "tets": grid.GetNumberOfCells(), "map": label,
+                   "colour_space": space, "scale": scale, "colour_nodes": len(nodes),
+                   "first_frame_s": first, "median_frame_s": median,
+                   "error_8bit_rgb": S.errors(S.window_rgba(rgb), exact[..., :3]),
+                   "truth_nodes": stats["nodes"], "exact_seconds": exact_s}
             if rname.startswith("ours"):
                 row["pieces"] = int(sc.mapper.GetNumberOfPiecesRendered())
+                row["cells"] = int(sc.mapper.GetNumberOfCellsRendered())
+                row["error_float_rgba"] = S.errors(sc.float_image(), exact)
             out.append(row)
-            print("   colour map %3d nodes %-30s median %.3f s  max %.4f %s" % (
-                nodes, rname, median, row["error_8bit_rgb"]["max"], row.get("pieces", "")), flush=True)
+            print("   %-34s %3d nodes %-30s first %.3f s  median %.3f s  max %.4f %s" % (
+                label, len(nodes), rname, first, median, row["error_8bit_rgb"]["max"],
+                ("pieces %d" % row["pieces"]) if "pieces" in row else ""), flush=True)
         use_mapper(sc, ours(0)(), grid)
         del sc
     return out
@@ -444,20 +483,38 @@ def markdown(results):
                 p = r["profile_s"]
                 lines.append("| %d | %s | %.1f | %.1f | %.1f | %.1f | %.1f |" % (
                     r["tets"], r["renderer"], 1e3 * p["prepare"], 1e3 * p["sort"], 1e3 * p["pieces"], 1e3 * p["draw"], 1e3 * p["composite"]))
-        if results.get("colormap"):
-            lines += ["", "## Colour maps of many smooth nodes (wavelet, 1024x768)", "",
-                      "| colour nodes | renderer | median (s) | ratio to VTK PT | max error | pieces |", "|---|---|---|---|---|---|"]
-            vtk_c = {r["colour_nodes"]: r["median_frame_s"] for r in results["colormap"] if r["renderer"] == "VTK projected tetrahedra"}
-            for r in results["colormap"]:
-                lines.append("| %d | %s | %.3f | %.2f | %.4f | %s |" % (
-                    r["colour_nodes"], r["renderer"], r["median_frame_s"], r["median_frame_s"] / vtk_c[r["colour_nodes"]],
-                    r["error_8bit_rgb"]["max"], r.get("pieces", "-")))
         image_tets = results["scaling"]["image"][0]["tets"] if results["scaling"]["image"] else 0
         lines += ["", "## Frame time against image size (wavelet, %d tetrahedra)" % image_tets, "",
                   "| size | renderer | median (s) |", "|---|---|---|"]
         for r in results["scaling"]["image"]:
             lines.append("| %dx%d | %s | %.3f |" % (r["size"][0], r["size"][1], r["renderer"], r["median_frame_s"]))
+    if results.get("colormap"):
+        lines += colormap_markdown(results["colormap"])
     return "\n".join(lines) + "\n"
+
+
+def colormap_markdown(rows):
+    """The colour-map series' table: per map, ours beside VTK's projected tetrahedra."""
+    lines = ["", "## Colour maps as ParaView's presets have them (wavelet, 1024x768)", "",
+             "Errors against the exact integral of the continuous function (8-bit RGB, max); "
+             "pieces: what ours draws (cells once per interval of the nodes where the function "
+             "bends).", "",
+             "| map | colour nodes | ours median (s) | VTK PT median (s) | ratio | pieces (per cell) "
+             "| ours max error | VTK PT max error |", "|---|---|---|---|---|---|---|---|"]
+    by = {}
+    for r in rows:
+        by.setdefault((r.get("map", "smooth RGB"), r["colour_nodes"]), {})[r["renderer"]] = r
+    for (label, nodes), pair in by.items():
+        o, v = pair.get("ours partial pre-integration"), pair.get("VTK projected tetrahedra")
+        if not (o and v):
+            continue
+        per_cell = ("%d (%.2f)" % (o["pieces"], o["pieces"] / o["cells"])) if "cells" in o \
+            else "%d" % o.get("pieces", 0)
+        lines.append("| %s | %d | %.3f | %.3f | %.2f | %s | %.4f | %.4f |" % (
+            label, nodes, o["median_frame_s"], v["median_frame_s"],
+            o["median_frame_s"] / v["median_frame_s"], per_cell, o["error_8bit_rgb"]["max"],
+            v["error_8bit_rgb"]["max"]))
+    return lines
 
 
 def quick_facts(results, checks):
@@ -486,6 +543,13 @@ def replot(out):
     trade_plot(results, os.path.join(out, "trade.png"))
 
 
+def new_results(args):
+    return {"date": time.strftime("%Y-%m-%d %H:%M"), "frames": args.frames, "quick": args.quick,
+            "machine": {"cpu": "%s, %d cores" % (platform.processor() or platform.machine(), os.cpu_count()),
+                        "gl_renderer": gl_renderer_string(), "vtk": vtk.vtkVersion.GetVTKVersion()},
+            "scenes": []}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default="build/bench")
@@ -497,7 +561,8 @@ def main():
     ap.add_argument("--scaling-only", action="store_true",
                     help="rerun only the scaling series into an existing results.json")
     ap.add_argument("--colormap-only", action="store_true",
-                    help="rerun only the colour-map series into an existing results.json")
+                    help="rerun only the colour-map series into results.json (a new one if there "
+                         "is none)")
     args = ap.parse_args()
     if args.replot:
         replot(args.out)
@@ -505,8 +570,16 @@ def main():
     if args.colormap_only or args.scaling_only:
         # rerun series into an existing results.json
         path = os.path.join(args.out, "results.json")
-        with open(path) as f:
-            results = json.load(f)
+        if os.path.exists(path):
+            with open(path) as f:
+                results = json.load(f)
+        elif args.scaling_only:
+            print("no %s to rerun the scaling series into (make bench first)" % path)
+            return 1
+        else:
+            # the colour-map series alone: a results.json of its own
+            os.makedirs(args.out, exist_ok=True)
+            results = new_results(args)
         if args.scaling_only:
             results["scaling"] = scaling(args.frames, False)
             results["scaling_date"] = time.strftime("%Y-%m-%d %H:%M")
@@ -517,10 +590,7 @@ def main():
         replot(args.out)
         return 0
     os.makedirs(args.out, exist_ok=True)
-    results = {"date": time.strftime("%Y-%m-%d %H:%M"), "frames": args.frames, "quick": args.quick,
-               "machine": {"cpu": "%s, %d cores" % (platform.processor() or platform.machine(), os.cpu_count()),
-                           "gl_renderer": gl_renderer_string(), "vtk": vtk.vtkVersion.GetVTKVersion()},
-               "scenes": []}
+    results = new_results(args)
     renderers = renderer_list(args.quick)
     for name, build, make_prop, view, size, extreme in scenes(args.data, args.quick):
         grid, prop = build(), make_prop()
