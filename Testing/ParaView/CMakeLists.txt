@@ -88,3 +88,7 @@ endif ()
 # IsosurfacesInVolume, Shade, BlendMode), against the exact reference.
 ppi_add_paraview_test(TestParaViewIsosurfaces "${PPI_PVPYTHON}" TestParaViewIsosurfaces.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+# Every colour-map preset ParaView ships, as its continuous function.
+ppi_add_paraview_test(TestParaViewPresets "${PPI_PVPYTHON}" TestParaViewPresets.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+set_tests_properties(TestParaViewPresets PROPERTIES TIMEOUT 300)
