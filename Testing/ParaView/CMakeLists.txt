@@ -62,3 +62,10 @@ endforeach ()
 # reads the opaque depth), as with the stock Volume representation.
 ppi_add_paraview_test(TestParaViewOpaqueGeometry "${PPI_PVPYTHON}" TestParaViewOpaqueGeometry.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+
+# Switching an uncoloured display to the representation picks an array, as a
+# switch to "Volume" does (one case per ctest: TestParaViewAutoColor.py).
+foreach (case IN ITEMS PointArray CellArray PropertySet KeepsColouring StateFile StateAsSaved)
+  ppi_add_paraview_test(TestParaViewAutoColor.${case} "${PPI_PVPYTHON}" TestParaViewAutoColor.py
+    "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}" ${case})
+endforeach ()

@@ -182,3 +182,34 @@ def finish(checks):
     # view is still connected (also without this plugin): disconnect first.
     Disconnect()
     sys.exit(code)
+
+
+def volume_image(display, v):
+    """The mapper's last volume-only image: premultiplied float RGBA, (h, w, 4), row 0
+    at the bottom (vtkPartialPreIntegrationMapper::GetLastImage)."""
+    m = mapper(display)
+    array = S.vtk.vtkFloatArray()
+    if not m.GetLastImage(v.GetRenderWindow(), array):
+        raise RuntimeError("the mapper has no last image")
+    w, h = m.GetLastImageSize()
+    return S.vtk_to_numpy(array).reshape(h, w, 4).copy()
+
+
+def exact_image(display, v, opaque_depth=None):
+    """The exact reference (vtkPartialPreIntegrationReference) of what the mapper drew
+    last: its input, the representation's volume property, the view's camera, the
+    size of the mapper's last image; opaque_depth: window depths (vtkFloatArray)."""
+    rep = vtk_representation(display)
+    m = rep.GetActiveVolumeMapper()
+    w, h = m.GetLastImageSize()
+    reference = S.vtkPartialPreIntegrationReference()
+    reference.SetArrayName(m.GetArrayName() or "")
+    reference.SetAttenuationConvention(m.GetAttenuationConvention())
+    if opaque_depth is not None:
+        reference.SetOpaqueDepth(opaque_depth)
+    out = S.vtk.vtkFloatArray()
+    if not reference.Render(m.GetInput(), rep.GetActor().GetProperty(),
+                            v.GetClientSideObject().GetActiveCamera(),
+                            w, h, out):
+        raise RuntimeError("the reference failed")
+    return S.vtk_to_numpy(out).reshape(h, w, 4).copy()
