@@ -1,11 +1,15 @@
 #include "vtkPartialPreIntegrationRepresentation.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLODVolume.h"
 #include "vtkPartialPreIntegrationMapper.h"
+#include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
@@ -15,7 +19,8 @@
 vtkStandardNewMacro(vtkPartialPreIntegrationRepresentation);
 
 // One line per mapper setting: forwards Set<name>/Get<name> to the mapper and
-// reports a value the mapper clamped or refused.
+// reports a value the mapper clamped or refused. A changed setting may need
+// other shaders: the mapper tries to build them again.
 #define vtkPPIForwardSettingMacro(name, type)                                                    \
   void vtkPartialPreIntegrationRepresentation::Set##name(type value)                           \
   {                                                                                            \
@@ -24,6 +29,7 @@ vtkStandardNewMacro(vtkPartialPreIntegrationRepresentation);
       return;                                                                                  \
     }                                                                                          \
     this->Mapper->Set##name(value);                                                            \
+    this->ShadersFailed = false;                                                               \
     if (this->Mapper->Get##name() != value)                                                    \
     {                                                                                          \
       vtkErrorMacro(<< #name " = " << value << " is not accepted by "                          \
@@ -47,11 +53,17 @@ vtkPartialPreIntegrationRepresentation::vtkPartialPreIntegrationRepresentation()
 {
   this->AddVolumeMapper(GetMapperName(), this->Mapper);
   this->Superclass::SetActiveVolumeMapper(GetMapperName());
+  this->Mapper->AddObserver(
+    vtkCommand::ErrorEvent, this, &vtkPartialPreIntegrationRepresentation::OnMapperMessage);
+  this->Mapper->AddObserver(
+    vtkCommand::WarningEvent, this, &vtkPartialPreIntegrationRepresentation::OnMapperMessage);
 }
 
 //------------------------------------------------------------------------------
 vtkPartialPreIntegrationRepresentation::~vtkPartialPreIntegrationRepresentation()
 {
+  this->Mapper->RemoveObservers(vtkCommand::ErrorEvent);
+  this->Mapper->RemoveObservers(vtkCommand::WarningEvent);
   this->Mapper->Delete();
 }
 
@@ -80,13 +92,94 @@ int vtkPartialPreIntegrationRepresentation::FillInputPortInformation(int, vtkInf
   return 1;
 }
 
+namespace
+{
+const char* const NoCellsMessage =
+  "Partial Pre-Integration: the data has no 3D cells: nothing to volume render. The "
+  "representation draws 3D cells (tetrahedra, hexahedra, wedges, ...); show 2D data as "
+  "Surface.";
+}
+
+//------------------------------------------------------------------------------
+void vtkPartialPreIntegrationRepresentation::Report(bool error, const std::string& message)
+{
+  ++this->MessagesSinceRender;
+  if (!this->Reported.insert(message).second)
+  {
+    return;
+  }
+  if (error)
+  {
+    vtkErrorMacro(<< message);
+  }
+  else
+  {
+    vtkWarningMacro(<< message);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPartialPreIntegrationRepresentation::OnMapperMessage(
+  vtkObject*, unsigned long event, void* data)
+{
+  // "ERROR: In <file>, line <n>\n<class> (<address>): <message>\n\n": keep the message
+  std::string text = data ? static_cast<const char*>(data) : "";
+  const size_t object = text.find(this->Mapper->GetClassName());
+  const size_t colon = text.find("): ", object == std::string::npos ? 0 : object);
+  if (colon != std::string::npos)
+  {
+    text = text.substr(colon + 3);
+  }
+  text.erase(text.find_last_not_of(" \n") + 1);
+
+  // What to do about it in ParaView (the mapper's messages name the cause).
+  std::string todo;
+  if (text.find("is not in the array") != std::string::npos ||
+    text.find("VectorMode") != std::string::npos)
+  {
+    todo = "Colour by the array's Magnitude or by one of its components (the component list "
+           "next to the array in the Coloring controls; in Python ColorBy(display, ('POINTS', "
+           "name, 'Magnitude'))). Nothing is drawn until then.";
+  }
+  else if (text.find("shaders") != std::string::npos ||
+    text.find("OpenGL render window") != std::string::npos)
+  {
+    this->ShadersFailed = true;
+    todo = "This OpenGL context cannot run Partial Pre-Integration: it needs OpenGL 3.2 with "
+           "geometry shaders, texture buffers and 32-bit float render targets (the driver's "
+           "log, if any, is above). Nothing is drawn: use the \"Volume\" representation, or "
+           "start ParaView with a driver that has them (Mesa's llvmpipe: "
+           "LIBGL_ALWAYS_SOFTWARE=1).";
+  }
+  else if (text.find("ScalarOpacityUnitDistance") != std::string::npos)
+  {
+    todo = "Set Scalar Opacity Unit Distance (Properties panel) to a positive value. Nothing "
+           "is drawn until then.";
+  }
+  else if (text.find("no 3D cells") != std::string::npos)
+  {
+    this->Report(event == vtkCommand::ErrorEvent, NoCellsMessage);
+    return;
+  }
+  this->Report(event == vtkCommand::ErrorEvent,
+    "Partial Pre-Integration: " + text + (todo.empty() ? "" : ". " + todo));
+}
+
 //------------------------------------------------------------------------------
 void vtkPartialPreIntegrationRepresentation::UpdateMapperParameters()
 {
+  // A frame drawn without a message: problems reported so far are solved, and
+  // are reported again if they come back.
+  if (this->MessagesSinceRender == 0 && this->Mapper->GetNumberOfCellsRendered() > 0)
+  {
+    this->Reported.clear();
+  }
+  this->MessagesSinceRender = 0;
+
   this->Superclass::UpdateMapperParameters();
-  // Without an array the volume is not drawn at all (as with the stock Volume
-  // representation, which however picks an array when it is chosen). Say so,
-  // unless there is nothing to draw anyway (no tetrahedra after the
+  // Without an array nothing is drawn (the stock Volume representation picks
+  // one when it is chosen, and so do we: vtkPartialPreIntegrationAutoColoring).
+  // Say so, unless there is nothing to draw anyway (no tetrahedra after the
   // preprocessor).
   vtkInformation* info = this->GetInputArrayInformation(0);
   const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
@@ -96,18 +189,29 @@ void vtkPartialPreIntegrationRepresentation::UpdateMapperParameters()
     vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0));
   vtkUnsignedCharArray* types = tets ? tets->GetDistinctCellTypesArray() : nullptr;
   const bool hasTets = types && types->LookupValue(VTK_TETRA) >= 0;
-  if ((!name || !name[0]) && hasTets)
+  if (!hasTets && tets && tets->GetNumberOfCells() > 0)
   {
-    if (!this->ReportedNoArray)
-    {
-      vtkErrorMacro("No array to volume render: colour the display by a point or cell array "
-                    "(Coloring in the GUI, ColorBy(display, ('POINTS', name)) in Python)");
-      this->ReportedNoArray = true;
-    }
+    this->Report(true, NoCellsMessage);
+    this->Actor->SetMapper(nullptr);
   }
-  else
+  else if ((!name || !name[0]) && hasTets)
   {
-    this->ReportedNoArray = false;
+    const bool noArrays = tets->GetPointData()->GetNumberOfArrays() == 0 &&
+      tets->GetCellData()->GetNumberOfArrays() == 0;
+    this->Report(true,
+      noArrays
+        ? std::string("No array to volume render: the data has no point or cell array. Add one "
+                      "(e.g. with the Calculator filter) and colour the display by it.")
+        : std::string("No array to volume render: the display has a solid colour. Colour it by "
+                      "a point or cell array (the Coloring list in the toolbar or the "
+                      "Properties panel; in Python ColorBy(display, ('POINTS', name)))."));
+    this->Actor->SetMapper(nullptr);
+  }
+  else if (this->ShadersFailed)
+  {
+    // the mapper would try to build them again each frame, to the same end
+    ++this->MessagesSinceRender;
+    this->Actor->SetMapper(nullptr);
   }
 }
 

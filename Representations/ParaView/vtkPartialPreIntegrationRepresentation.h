@@ -24,6 +24,9 @@
 #include "vtkPartialPreIntegrationParaViewModule.h" // for export macro
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
+#include <set>    // for std::set
+#include <string> // for std::string
+
 class vtkPartialPreIntegrationMapper;
 
 class VTKPARTIALPREINTEGRATIONPARAVIEW_EXPORT vtkPartialPreIntegrationRepresentation
@@ -89,11 +92,30 @@ protected:
   /// Unstructured grids, structured grids and composites of them.
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
-  /// The superclass's, and an error (once) if no array is selected to render.
+  /**
+   * The superclass's, before each render. Nothing to draw (no array, or
+   * shaders this context cannot build): the mapper is left out of the render
+   * and one message says why and what to do.
+   */
   void UpdateMapperParameters() override;
 
+  /**
+   * The mapper's errors and warnings reach ParaView's Output Messages through
+   * Report(), with what to do about them in ParaView.
+   */
+  void OnMapperMessage(vtkObject* caller, unsigned long event, void* text);
+
+  /**
+   * Prints `message` as an error (else a warning) unless it was printed since
+   * the last frame drawn without any message: each problem is reported once,
+   * not once per frame, and again after it was solved and comes back.
+   */
+  void Report(bool error, const std::string& message);
+
   vtkPartialPreIntegrationMapper* Mapper;
-  bool ReportedNoArray = false;
+  std::set<std::string> Reported;
+  int MessagesSinceRender = 0; // messages (printed or not) since the last render
+  bool ShadersFailed = false;  // the mapper could not build its shaders here
 
 private:
   vtkPartialPreIntegrationRepresentation(const vtkPartialPreIntegrationRepresentation&) = delete;

@@ -9,9 +9,9 @@ case per run (one ctest each, TestParaViewBadInput.<Case>):
                      error, ours stays active and renders without error
   NoScalars          a grid without scalars: the mapper says so
   EmptyGrid          an empty grid: nothing drawn, no error
-  TrianglesOnly      a grid of triangles only: nothing drawn, no error
-  ColouredTriangles  coloured triangles reach the mapper, which says it draws
-                     tetrahedra only
+  TrianglesOnly      a grid of triangles only: nothing drawn, one error saying
+                     it has no 3D cells
+  ColouredTriangles  the same, coloured by an array
   PolygonalData      the representation is not offered for polygonal data (as
                      the stock Volume representation is not)
 The cases that start from the default scene first check that it renders
@@ -117,18 +117,29 @@ def empty_grid():
                                                    LowerThreshold=1e6, UpperThreshold=2e6))
 
 
-def triangles_only():
-    nothing_to_draw("triangles only", simple.Tetrahedralize(Input=simple.Sphere()))
-
-
-# Coloured triangles reach the mapper, which says it draws tetrahedra only.
-def coloured_triangles():
+# Triangles only (switching colours them by Normals, as for the stock Volume;
+# coloured or not): nothing drawn, an error saying why.
+def triangles(name, coloured):
     v5 = P.view()
     d5 = simple.Show(simple.Tetrahedralize(Input=simple.Sphere()), v5)
-    simple.ColorBy(d5, ("POINTS", "Normals", "X"))
+    if coloured:
+        simple.ColorBy(d5, ("POINTS", "Normals", "X"))
     d5.SetRepresentationType(P.REPRESENTATION)
-    render(v5, "triangles_coloured")
-    expect_error("coloured triangles", "no 3D cells")
+    render(v5, name.replace(" ", "_"))
+    render(v5, name.replace(" ", "_"))
+    check(P.mapper(d5).GetNumberOfCellsRendered() == 0, "%s: nothing drawn" % name)
+    errors = messages.take()
+    check(len(errors) == 1 and "no 3D cells" in errors[0],
+          "%s: one error over two frames, saying there are no 3D cells (%d: %s)"
+          % (name, len(errors), errors[0].strip().splitlines()[-1] if errors else ""))
+
+
+def triangles_only():
+    triangles("triangles only", False)
+
+
+def coloured_triangles():
+    triangles("coloured triangles", True)
 
 
 # Polygonal data: not offered (as for the stock Volume representation).
