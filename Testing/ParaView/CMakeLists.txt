@@ -69,3 +69,15 @@ foreach (case IN ITEMS PointArray CellArray PropertySet KeepsColouring StateFile
   ppi_add_paraview_test(TestParaViewAutoColor.${case} "${PPI_PVPYTHON}" TestParaViewAutoColor.py
     "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}" ${case})
 endforeach ()
+
+# A problem that leaves the view without a volume is one message, once, that
+# says what to do (one case per ctest: TestParaViewMessages.py). NoOpenGL runs
+# with a driver that cannot build the mapper's shaders (ppiTestShaderlessDriver).
+add_library(ppiTestShaderlessDriver SHARED ppiTestShaderlessDriver.c)
+target_link_libraries(ppiTestShaderlessDriver PRIVATE ${CMAKE_DL_LIBS})
+foreach (case IN ITEMS SolidColor NoArrays Component UnitDistance NoOpenGL)
+  ppi_add_paraview_test(TestParaViewMessages.${case} "${PPI_PVPYTHON}" TestParaViewMessages.py
+    "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}" ${case})
+endforeach ()
+set_property(TEST TestParaViewMessages.NoOpenGL APPEND PROPERTY ENVIRONMENT
+  "LD_PRELOAD=$<TARGET_FILE:ppiTestShaderlessDriver>")
