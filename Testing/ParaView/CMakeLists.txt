@@ -92,3 +92,22 @@ ppi_add_paraview_test(TestParaViewIsosurfaces "${PPI_PVPYTHON}" TestParaViewIsos
 ppi_add_paraview_test(TestParaViewPresets "${PPI_PVPYTHON}" TestParaViewPresets.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
 set_tests_properties(TestParaViewPresets PROPERTIES TIMEOUT 300)
+
+# Switching an uncoloured display to the representation picks an array, as a
+# switch to "Volume" does (one case per ctest: TestParaViewAutoColor.py).
+foreach (case IN ITEMS PointArray CellArray PropertySet KeepsColouring StateFile StateAsSaved)
+  ppi_add_paraview_test(TestParaViewAutoColor.${case} "${PPI_PVPYTHON}" TestParaViewAutoColor.py
+    "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}" ${case})
+endforeach ()
+
+# A problem that leaves the view without a volume is one message, once, that
+# says what to do (one case per ctest: TestParaViewMessages.py). NoOpenGL runs
+# with a driver that cannot build the mapper's shaders (ppiTestShaderlessDriver).
+add_library(ppiTestShaderlessDriver SHARED ppiTestShaderlessDriver.c)
+target_link_libraries(ppiTestShaderlessDriver PRIVATE ${CMAKE_DL_LIBS})
+foreach (case IN ITEMS SolidColor NoArrays Component UnitDistance NoOpenGL)
+  ppi_add_paraview_test(TestParaViewMessages.${case} "${PPI_PVPYTHON}" TestParaViewMessages.py
+    "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}" ${case})
+endforeach ()
+set_property(TEST TestParaViewMessages.NoOpenGL APPEND PROPERTY ENVIRONMENT
+  "LD_PRELOAD=$<TARGET_FILE:ppiTestShaderlessDriver>")
