@@ -3,6 +3,7 @@ add_executable(ppi-render
   ppi-render.cxx
   ppiRenderInput.cxx
   ppiRenderLog.cxx
+  ppiRenderOptions.cxx
   ppiRenderTransferFunction.cxx)
 
 # ParaView's colour-map presets, embedded: ppi-render --preset takes their
