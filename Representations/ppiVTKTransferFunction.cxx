@@ -132,8 +132,46 @@ void Refine(const PropertyFunction& f, double a, const Sample& fa, double b, con
   }
   const double um = 0.5 * (ua + ub);
   const double m = f.FromParameter(um);
-  if (straight || !(ub - ua > minWidth) || !(m > a && m < b))
+  if (straight || !(m > a && m < b))
   {
+    out.emplace_back(b, fb);
+    return;
+  }
+  if (!(ub - ua > minWidth))
+  {
+    // still bent at the finest step: a jump (a step colour space, sharpness 1,
+    // a range colour). Find it to double precision and keep it as a jump: the
+    // last x on the left's side and the next double after it.
+    double lo = a, hi = b;
+    Sample flo = fa;
+    for (int k = 0; k < 200 && std::nextafter(lo, hi) < hi; ++k)
+    {
+      const double x = 0.5 * (lo + hi);
+      const Sample fx = f(x);
+      double left = 0, right = 0;
+      for (int c = 0; c < 4; ++c)
+      {
+        left = std::max(left, std::fabs(fx[c] - fa[c]));
+        right = std::max(right, std::fabs(fx[c] - fb[c]));
+      }
+      if (left <= right)
+      {
+        lo = x;
+        flo = fx;
+      }
+      else
+      {
+        hi = x;
+      }
+    }
+    if (lo > a)
+    {
+      out.emplace_back(lo, flo);
+    }
+    if (hi < b)
+    {
+      out.emplace_back(hi, f(hi));
+    }
     out.emplace_back(b, fb);
     return;
   }

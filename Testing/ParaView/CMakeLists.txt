@@ -91,7 +91,7 @@ ppi_add_paraview_test(TestParaViewIsosurfaces "${PPI_PVPYTHON}" TestParaViewIsos
 # Every colour-map preset ParaView ships, as its continuous function.
 ppi_add_paraview_test(TestParaViewPresets "${PPI_PVPYTHON}" TestParaViewPresets.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
-set_tests_properties(TestParaViewPresets PROPERTIES TIMEOUT 300)
+set_tests_properties(TestParaViewPresets PROPERTIES TIMEOUT 1200)
 
 # Switching an uncoloured display to the representation picks an array, as a
 # switch to "Volume" does (one case per ctest: TestParaViewAutoColor.py).
