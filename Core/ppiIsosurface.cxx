@@ -17,11 +17,9 @@ std::array<double, 3> ShadeSurface(const Shading& shading, const std::array<doub
   double diffuse[3] = { 0, 0, 0 }, specular[3] = { 0, 0, 0 };
   if (length > 0)
   {
-    // the side the surface is seen from
-    const double side = n[0] * toEye[0] + n[1] * toEye[1] + n[2] * toEye[2] < 0 ? -1.0 : 1.0;
     for (double& c : n)
     {
-      c *= side / length;
+      c /= length;
     }
     for (const Light& light : shading.Lights)
     {

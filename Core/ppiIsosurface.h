@@ -47,16 +47,18 @@ struct Shading
 };
 
 /**
- * The lit colour of a surface of colour rgb at a point with normal `normal`
- * (any length, either orientation: the surface is lit on the side it is seen
- * from) seen from direction toEye (unit length, from the point towards the
- * eye, along the ray): with n the unit normal turned towards the eye and, per
- * light, L its direction, d = max(0, -n.L) and R = L - 2 (n.L) n,
+ * The lit colour of a surface of colour rgb with normal `normal` (any
+ * length, turned towards the side the eye is on) seen from direction toEye
+ * (unit length, towards the eye): with n the unit normal and, per light, L
+ * its direction, d = max(0, -n.L) and R = L - 2 (n.L) n,
  *
  *   clamp(Ambient rgb + Diffuse rgb sum d C_L + Specular sum [d > 0] max(0, R.toEye)^SpecularPower C_L, 0, 1)
  *
- * per channel (specular colour white; 0^0 = 0). A zero normal gives the ambient term.
- * Disabled shading returns rgb.
+ * per channel (specular colour white; 0^0 = 0). A zero normal gives the
+ * ambient term. Disabled shading returns rgb. The surfaces are shaded flat,
+ * once per cell: the normal is the cell's scalar gradient, toEye the
+ * direction from the cell's centroid (perspective; parallel: against the
+ * direction of view).
  */
 std::array<double, 3> ShadeSurface(const Shading& shading, const std::array<double, 3>& rgb,
   const double normal[3], const double toEye[3]);

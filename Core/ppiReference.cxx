@@ -11,7 +11,7 @@
 namespace ppi
 {
 void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4],
-  const Isosurfaces* surfaces, const double gradient[3], const double toEye[3])
+  const Isosurfaces* surfaces, const double normal[3], const double toEye[3])
 {
   if (!(D > 0) || rgba[3] >= 1.0)
   {
@@ -66,9 +66,9 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
       // the surface layer where the piece ends
       const std::array<double, 4>& surface = surfaces->Colours[cuts[k].second];
       std::array<double, 3> rgb = { { surface[0], surface[1], surface[2] } };
-      if (surfaces->Lighting.Enabled && gradient && toEye)
+      if (surfaces->Lighting.Enabled && normal && toEye)
       {
-        rgb = ShadeSurface(surfaces->Lighting, rgb, gradient, toEye);
+        rgb = ShadeSurface(surfaces->Lighting, rgb, normal, toEye);
       }
       const double transparency = 1.0 - rgba[3];
       for (int c = 0; c < 3; ++c)
@@ -163,6 +163,14 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
   }
   double clipToWorld[16];
   Invert4(view.WorldToClip, clipToWorld);
+  // the eye: clip (0, 0, 1, 0), a point (perspective) or a direction (parallel)
+  double eye[4];
+  {
+    const double e[4] = { 0, 0, 1, 0 };
+    Transform(clipToWorld, e, eye);
+  }
+  const bool perspective = std::abs(eye[3]) >
+    1e-12 * (std::abs(eye[0]) + std::abs(eye[1]) + std::abs(eye[2]));
 
   // Per tetrahedron: barycentric half-spaces beta_k(x) = G_k . x + G_k[3],
   // and its pixel bounding box.
@@ -386,19 +394,49 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
         double acc[4] = { 0, 0, 0, 0 };
         for (; h < hits.size() && hits[h].Pixel == pixel; ++h)
         {
-          // the cell's scalar gradient: the normal of its isosurfaces
-          double gradient[3] = { 0, 0, 0 };
+          // the cell's scalar gradient: the normal of its isosurfaces, turned
+          // towards the eye's side of them (the ray's); lit flat, as seen
+          // from the cell's centroid
+          double normal[3] = { 0, 0, 0 }, cellToEye[3] = { toEye[0], toEye[1], toEye[2] };
           const int64_t t = hits[h].Tet;
-          for (int q = 0; q < 4 && surfaces && !mesh.CellScalars; ++q)
+          if (surfaces && surfaces->Lighting.Enabled && !mesh.CellScalars)
           {
-            const double s = mesh.Scalars[mesh.Tets[4 * t + q]];
+            double side = 0, centre[3] = { 0, 0, 0 };
+            for (int q = 0; q < 4; ++q)
+            {
+              const int64_t id = mesh.Tets[4 * t + q];
+              for (int c = 0; c < 3; ++c)
+              {
+                normal[c] += mesh.Scalars[id] * planes[t][4 * q + c];
+                centre[c] += 0.25 * mesh.Points[3 * id + c];
+              }
+            }
             for (int c = 0; c < 3; ++c)
             {
-              gradient[c] += s * planes[t][4 * q + c];
+              side += normal[c] * toEye[c];
+            }
+            double length = 0;
+            for (int c = 0; c < 3; ++c)
+            {
+              normal[c] = side < 0 ? -normal[c] : normal[c];
+              if (perspective)
+              {
+                cellToEye[c] = eye[c] / eye[3] - centre[c];
+                length += cellToEye[c] * cellToEye[c];
+              }
+            }
+            length = std::sqrt(length);
+            const double normalLength =
+              std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+            for (int c = 0; c < 3 && perspective; ++c)
+            {
+              // the eye at the centroid: seen along the normal
+              cellToEye[c] = length > 0 ? cellToEye[c] / length
+                                        : (normalLength > 0 ? normal[c] / normalLength : toEye[c]);
             }
           }
           CompositeSegment(tf, hits[h].SIn, hits[h].SOut, (hits[h].TOut - hits[h].TIn) * len, acc,
-            surfaces, gradient, toEye);
+            surfaces, normal, cellToEye);
         }
         for (int c = 0; c < 4; ++c)
         {

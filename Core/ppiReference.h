@@ -29,11 +29,12 @@ namespace ppi
 /// front, sB at the back, length D) behind what rgba already holds
 /// (premultiplied, front to back). Splits at every node of tf in (sF, sB).
 /// With surfaces: also at every iso value strictly between sF and sB, where
-/// that surface's layer is composited (lit with the cell's scalar gradient
-/// and toEye, the unit direction from the segment towards the eye, when the
-/// surfaces' Lighting is enabled); SurfacesOnly composites the layers alone.
+/// that surface's layer is composited, lit (when the surfaces' Lighting is
+/// enabled) with `normal`, the cell's scalar gradient turned towards the
+/// eye's side, and toEye, the cell's unit direction towards the eye
+/// (ppi::ShadeSurface); SurfacesOnly composites the layers alone.
 void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4],
-  const Isosurfaces* surfaces = nullptr, const double gradient[3] = nullptr,
+  const Isosurfaces* surfaces = nullptr, const double normal[3] = nullptr,
   const double toEye[3] = nullptr);
 
 struct Mesh

@@ -19,9 +19,9 @@
 //   PPI_OPAQUE_DEPTH   stop segments at the opaque geometry's depth
 //   PPI_ISOSURFACES    (with PPI_SPLIT) iso values are nodes too: a piece whose
 //                      lower bound is one composites that surface's layer
-//                      where its segment meets it
+//                      (its colour lit or not by the geometry shader,
+//                      PPI_SHADE) where its segment meets it
 //   PPI_SURFACES_ONLY  ... and nothing else (ISOSURFACE_BLEND)
-//   PPI_SHADE          ... lit by PPI_LIGHT_COUNT directional lights
 // Output is premultiplied RGBA for back-to-front "over" blending.
 // Along this fragment's ray x(sigma) = x + sigma d each quantity is
 // q(x) + sigma q', q(x) interpolated over the face, q' from the cell (see the
@@ -38,15 +38,6 @@ flat in int intervalIndex;   // j
 #ifdef PPI_ISOSURFACES
 flat in vec4 surface;        // the surface at x_{j-1}: rgb, opacity (0: none)
 #endif
-#ifdef PPI_SHADE
-flat in vec3 gradientVC;     // the scalar's gradient: the surface's normal
-uniform vec4 material;       // ambient, diffuse, specular, specular power
-#if PPI_LIGHT_COUNT > 0
-uniform vec3 lightDirections[PPI_LIGHT_COUNT]; // where each light travels (view coordinates, unit)
-uniform vec3 lightColours[PPI_LIGHT_COUNT];    // diffuse colour x intensity
-#endif
-#endif
-
 uniform vec3 eyeVC;        // perspective: the eye; parallel: the direction of view
 #if PPI_MODE == PPI_MODE_TABLE
 uniform sampler2D psiTexture;
@@ -171,32 +162,6 @@ float psiExact(float a, float b, float zeta)
     return 1.77245385 / r * (erfcx(a / r) - zeta * erfcx(b / r)); // sqrt(pi / (2d))
   }
   return 2.0 / r * (dawson(a / r) - zeta * dawson(b / r));
-}
-#endif
-
-#ifdef PPI_SHADE
-// The lit colour of a surface point (ppi::ShadeSurface): Phong with the
-// normal turned towards the eye, white specular colour, clamped to [0, 1].
-vec3 shadeSurface(vec3 rgb, vec3 normal, vec3 toEye)
-{
-  float len = length(normal);
-  vec3 n = len > 0.0 ? normal / len : vec3(0.0);
-  n = dot(n, toEye) < 0.0 ? -n : n;
-  vec3 diffuse = vec3(0.0);
-  vec3 specular = vec3(0.0);
-#if PPI_LIGHT_COUNT > 0
-  for (int l = 0; l < PPI_LIGHT_COUNT; ++l)
-  {
-    vec3 L = lightDirections[l];
-    float nl = dot(n, L);
-    float df = max(0.0, -nl);
-    float rv = dot(L - 2.0 * nl * n, toEye);
-    float sf = df > 0.0 && rv > 0.0 ? pow(max(rv, 1.0e-30), material.w) : 0.0;
-    diffuse += df * lightColours[l];
-    specular += sf * lightColours[l];
-  }
-#endif
-  return clamp(material.x * rgb + material.y * rgb * diffuse + material.z * specular, 0.0, 1.0);
 }
 #endif
 
@@ -356,11 +321,7 @@ void main()
 #else
     vec4 volume = integrate(front, back, D);
 #endif
-    vec3 rgb = surface.rgb;
-#ifdef PPI_SHADE
-    rgb = shadeSurface(rgb, gradientVC, -normalize(d));
-#endif
-    vec4 layer = (onSurface ? surface.a : 0.0) * vec4(rgb, 1.0);
+    vec4 layer = (onSurface ? surface.a : 0.0) * vec4(surface.rgb, 1.0);
     // s grows away from the eye (ds > 0): the piece lies behind its lower
     // bound, the surface at its front; otherwise at its back
     gl_FragData[0] = dScalarNear.x > 0.0 ? layer + (1.0 - layer.a) * volume

@@ -49,7 +49,15 @@ uniform samplerBuffer nodeSurfaces; // rgb, opacity of the isosurface at each no
 flat out vec4 surface;
 #endif
 #ifdef PPI_SHADE
-flat out vec3 gradientVC;   // the scalar's gradient: the isosurface's normal
+// Lighting (ppi::ShadeSurface), flat per cell, done here once per piece: the
+// normal is the cell's scalar gradient turned towards the eye's side of the
+// surface, the view direction that from the cell's centroid, the lights
+// directional; the lit colour replaces the surface's.
+uniform vec4 material; // ambient, diffuse, specular, specular power
+#if PPI_LIGHT_COUNT > 0
+uniform vec3 lightDirections[PPI_LIGHT_COUNT]; // where each light travels (view coordinates, unit)
+uniform vec3 lightColours[PPI_LIGHT_COUNT];    // diffuse colour x intensity
+#endif
 #endif
 
 void main()
@@ -107,6 +115,38 @@ void main()
   vec4 value1 = texelFetch(nodeValues, i1);
 #ifdef PPI_ISOSURFACES
   vec4 surfaceOut = clip && j > 0 ? texelFetch(nodeSurfaces, i0) : vec4(0.0);
+#endif
+#ifdef PPI_SHADE
+  {
+    // the plane s = x_{j-1}: the eye lies on the side where s (at the eye) is
+    // below the value if and only if the normal points down the gradient
+    float gradientLength = length(S.xyz);
+    vec3 normal = gradientLength > 0.0 ? S.xyz / gradientLength : vec3(0.0);
+#ifdef PPI_PERSPECTIVE
+    normal = dot(S.xyz, eyeVC) + S.w < x0 ? -normal : normal;
+    vec3 toEye = eyeVC - 0.25 * (v[0] + v[1] + v[2] + v[3]);
+    toEye = length(toEye) > 0.0 ? normalize(toEye) : normal;
+#else
+    normal = dot(normal, -eyeVC) < 0.0 ? -normal : normal;
+    vec3 toEye = -eyeVC;
+#endif
+    vec3 diffuse = vec3(0.0);
+    vec3 specular = vec3(0.0);
+#if PPI_LIGHT_COUNT > 0
+    for (int l = 0; l < PPI_LIGHT_COUNT; ++l)
+    {
+      vec3 L = lightDirections[l];
+      float nl = dot(normal, L);
+      float df = max(0.0, -nl);
+      float rv = dot(L - 2.0 * nl * normal, toEye);
+      float sf = df > 0.0 && rv > 0.0 ? pow(max(rv, 1.0e-30), material.w) : 0.0;
+      diffuse += df * lightColours[l];
+      specular += sf * lightColours[l];
+    }
+#endif
+    surfaceOut.rgb = clamp(material.x * surfaceOut.rgb + material.y * surfaceOut.rgb * diffuse +
+      material.z * specular, 0.0, 1.0);
+  }
 #endif
   mat4 bary = mat4(B[0], B[1], B[2], B[3]);
   mat4 scalarNear = mat4(S, nearPlaneVC, vec4(0.0), vec4(0.0));
@@ -218,9 +258,6 @@ void main()
     intervalIndex = j;
 #ifdef PPI_ISOSURFACES
     surface = surfaceOut;
-#endif
-#ifdef PPI_SHADE
-    gradientVC = S.xyz;
 #endif
     gl_Position = VCDCMatrix * vec4(corner, 1.0);
     EmitVertex();

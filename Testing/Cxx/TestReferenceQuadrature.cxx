@@ -179,8 +179,12 @@ int main()
             if ((a >= 0) != (b >= 0)) // crossed between the samples: the layer at the crossing
             {
               const double Tc = 0.5 * (T0 + T1);
+              // the normal towards the eye's side; parallel rays: seen along toEye
+              const double side = prevG[0] * toEye[0] + prevG[1] * toEye[1] + prevG[2] * toEye[2];
+              const double normal[3] = { side < 0 ? -prevG[0] : prevG[0],
+                side < 0 ? -prevG[1] : prevG[1], side < 0 ? -prevG[2] : prevG[2] };
               const std::array<double, 3> rgb = ppi::ShadeSurface(iso.Lighting,
-                { iso.Colours[v][0], iso.Colours[v][1], iso.Colours[v][2] }, prevG, toEye);
+                { iso.Colours[v][0], iso.Colours[v][1], iso.Colours[v][2] }, normal, toEye);
               for (int c = 0; c < 3; ++c)
               {
                 color[c] += Tc * iso.Colours[v][3] * rgb[c];

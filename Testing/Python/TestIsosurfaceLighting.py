@@ -1,7 +1,8 @@
 """With the volume property's Shade on, the isosurfaces are lit (Phong with
 the cell's scalar gradient as the normal, ppi::ShadeSurface) by the
 renderer's lights: VTK's automatic headlight, a light kit (key, fill, two
-back lights and a headlight), and a coloured scene light that is positional
+back lights and a headlight; in perspective and parallel projection), and a
+coloured scene light that is positional
 (lit as a directional light from its position to its focal point, with one
 warning). Each: GetLastRenderLights() is the number of lights, the float
 image is within 1/1024 of the exact reference lit by the same lights (the CPU
@@ -33,12 +34,13 @@ S.set_isosurfaces(prop, VALUES)
 warnings = []
 
 
-def scene():
+def scene(parallel):
     mapper = S.vtkPartialPreIntegrationMapper()
     mapper.IsosurfacesInVolumeOn()
     mapper.SetIsosurfaceOpacity(0.6)
     mapper.AddObserver("WarningEvent", lambda obj, event: warnings.append(event))
     sc = S.Scene(grid, prop, mapper, size=(W, H))
+    sc.camera.SetParallelProjection(parallel)
     sc.default_view(azimuth=30, elevation=20, dolly=1.2)
     return sc
 
@@ -65,8 +67,10 @@ def positional(sc):
     return 1
 
 
-for name, lights in (("headlight", headlight), ("light kit", light_kit), ("positional scene light", positional)):
-    sc = scene()
+for name, lights, parallel in (("headlight", headlight, False), ("light kit", light_kit, False),
+                               ("light kit, parallel", light_kit, True),
+                               ("positional scene light", positional, False)):
+    sc = scene(parallel)
     expected = lights(sc)
     prop.ShadeOff()
     sc.window.Render()
@@ -89,12 +93,12 @@ for name, lights in (("headlight", headlight), ("light kit", light_kit), ("posit
     warned = len(warnings) - before
     check(used == expected and e["max"] <= 1 / 1024.0 and e["ties"] <= max(2, 0.01 * e["covered"])
           and effect > 0.05 and warned == (1 if name.startswith("positional") else 0),
-          "%-22s %d light(s) used (of %d), float max %.2e (%d ties of %d px), lighting changes the image "
+          "%-24s %d light(s) used (of %d), float max %.2e (%d ties of %d px), lighting changes the image "
           "by %.3f, %d warning(s)" % (name, used, expected, e["max"], e["ties"], e["covered"], effect, warned))
     prop.ShadeOff()
     sc.window.Render()
     check(np.array_equal(sc.float_image(), unlit) and sc.mapper.GetLastRenderLights() == 0,
-          "%-22s Shade off again: the unlit image, bit for bit" % name)
+          "%-24s Shade off again: the unlit image, bit for bit" % name)
     S.write_png(np.concatenate([exact[..., :3], lit[..., :3], unlit[..., :3]], axis=1),
-                os.path.join(temp, "TestIsosurfaceLighting_%s.png" % name.replace(" ", "_")))
+                os.path.join(temp, "TestIsosurfaceLighting_%s.png" % name.replace(",", "").replace(" ", "_")))
 sys.exit(checks.finish())
