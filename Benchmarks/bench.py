@@ -8,7 +8,7 @@ against frame time) and OUT/<scene>.png (exact | ours | VTK's | difference).
 
 With the real data, also an isosurface through Blunt Fin's flow drawn in the
 volume (ours, against the exact reference, and against what a user does
-today: contour polygons over VTK's projected tetrahedra): OUT/isosurface.json,
+without it: contour polygons over VTK's projected tetrahedra): OUT/isosurface.json,
 isosurface.md and isosurface_bluntfin.png (--isosurface-only: that alone).
 
 --quick runs only the built-in scenes at small sizes and exits non-zero if a
@@ -420,7 +420,7 @@ def isosurface_scene(data, frames, outdir, size=512):
     """An isosurface through Blunt Fin's flow (density 1.2, opacity 0.5, the
     bluntfin scene's transfer function and view), unlit: ours with the surface
     in the volume, lit, and alone (ISOSURFACE_BLEND), against the exact
-    reference drawing the same; and what a user does today, contour polygons
+    reference drawing the same; and the usual way, contour polygons
     (vtkContourFilter, translucent, coloured by the colour map) with VTK's
     projected tetrahedra or with ours for the volume, which VTK composites one
     after the other (the translucent polygons first, the volume over them), so
@@ -532,9 +532,11 @@ def isosurface_markdown(results):
              "in the volume, lit, or alone), RGB of the 8-bit window image over black; ours also in float "
              "(RGBA; ties left out: pixels whose ray passes within 1/128 pixel of a cell's footprint edge, "
              "or of a curve where the isosurface meets a cell face, where float and double may disagree "
-             "on a cell or a crossing)." % (
+             "on a cell or a crossing).%s" % (
                  results["machine"]["cpu"], results["machine"]["gl_renderer"],
-                 results.get("isosurface_date", results["date"])), "",
+                 results.get("isosurface_date", results["date"]),
+                 " Load average during the run %.1f: compare frame times within this table only." %
+                 iso["load_average"] if "load_average" in iso else ""), "",
              "| renderer | first (s) | median (s) | max error | RMS error | > 1/255 | our float max | ties (at surface edges) | pieces / cells |",
              "|---|---|---|---|---|---|---|---|---|"]
     for r in iso["renderers"]:
@@ -689,6 +691,7 @@ def main():
                    "machine": {"cpu": "%s, %d cores" % (platform.processor() or platform.machine(), os.cpu_count()),
                                "gl_renderer": gl_renderer_string(), "vtk": vtk.vtkVersion.GetVTKVersion()}}
         results["isosurface"] = isosurface_scene(args.data, args.frames, args.out)
+        results["isosurface"]["load_average"] = os.getloadavg()[1]  # over the run's last 5 minutes
         with open(os.path.join(args.out, "isosurface.json"), "w") as f:
             json.dump(results, f, indent=1)
         with open(os.path.join(args.out, "isosurface.md"), "w") as f:
@@ -722,6 +725,7 @@ def main():
         results["scenes"].append(res)
     if not args.quick and os.path.isdir(args.data):
         results["isosurface"] = isosurface_scene(args.data, args.frames, args.out)
+        results["isosurface"]["load_average"] = os.getloadavg()[1]
     if not args.no_scaling:
         results["scaling"] = scaling(args.frames, args.quick)
         results["colormap"] = colormap_series(args.frames, args.quick)

@@ -176,9 +176,10 @@ public:
    * specular and specular power, white specular colour, two-sided) by the
    * renderer's switched-on lights taken as directional lights (a positional
    * light lights from its position towards its focal point, with no
-   * attenuation or cone; up to 8 lights), with the cell's scalar gradient as
-   * the normal: constant over each tetrahedron, so the shading is flat per
-   * cell. The volume itself stays unlit.
+   * attenuation or cone; up to 8 lights), flat per cell: the normal is the
+   * cell's scalar gradient (constant over a tetrahedron), the view direction
+   * that from the cell's centroid, so each cell's polygon has one colour,
+   * computed once per piece. The volume itself stays unlit.
    *
    * The blend mode vtkVolumeMapper::ISOSURFACE_BLEND (SetBlendMode(5)) draws
    * the surfaces alone, with or without IsosurfacesInVolume. Values outside

@@ -4,7 +4,7 @@ and its float image is within 1/1024 of the exact reference on every pixel
 both cover that is no tie (ppi_scenes.float_errors: within 1/128 pixel of a
 cell's footprint edge or of a curve where a surface meets a cell face; at most
 1% ties), in perspective and parallel projection, from two sides; the surfaces change the image (by more
-than 0.1). What a user does today (vtkContourFilter polygons of the same
+than 0.1). The usual way (vtkContourFilter polygons of the same
 values, translucent, over vtkOpenGLProjectedTetrahedraMapper) is measured
 against the same exact picture for the record. Writes
 TEMPDIR/TestIsosurfacesTranslucent_<case>.png (exact | ours | VTK's).
@@ -50,7 +50,7 @@ for parallel in (False, True):
         mapper.IsosurfacesInVolumeOff()
         sc.window.Render()
         effect = float(np.abs(sc.float_image() - ours).max())
-        # today's way: contour polygons, translucent, and VTK's projected tetrahedra
+        # the usual way: contour polygons, translucent, and VTK's projected tetrahedra
         pt = S.Scene(grid, prop, vtk.vtkOpenGLProjectedTetrahedraMapper(), size=(W, H))
         pt.renderer.AddActor(S.contour_actor(grid, VALUES, prop, OPACITY))
         pt.camera.DeepCopy(sc.camera)
