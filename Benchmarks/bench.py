@@ -8,7 +8,7 @@ against frame time) and OUT/<scene>.png (exact | ours | VTK's | difference).
 
 With the real data, also an isosurface through Blunt Fin's flow drawn in the
 volume (ours, against the exact reference, and against what a user does
-today: contour polygons over VTK's projected tetrahedra): OUT/isosurface.json,
+without it: contour polygons over VTK's projected tetrahedra): OUT/isosurface.json,
 isosurface.md and isosurface_bluntfin.png (--isosurface-only: that alone).
 
 --quick runs only the built-in scenes at small sizes and exits non-zero if a
@@ -460,7 +460,7 @@ def isosurface_scene(data, frames, outdir, size=512):
     """An isosurface through Blunt Fin's flow (density 1.2, opacity 0.5, the
     bluntfin scene's transfer function and view), unlit: ours with the surface
     in the volume, lit, and alone (ISOSURFACE_BLEND), against the exact
-    reference drawing the same; and what a user does today, contour polygons
+    reference drawing the same; and the usual way, contour polygons
     (vtkContourFilter, translucent, coloured by the colour map) with VTK's
     projected tetrahedra or with ours for the volume, which VTK composites one
     after the other (the translucent polygons first, the volume over them), so
@@ -611,6 +611,7 @@ def main():
                    "machine": {"cpu": "%s, %d cores" % (platform.processor() or platform.machine(), os.cpu_count()),
                                "gl_renderer": gl_renderer_string(), "vtk": vtk.vtkVersion.GetVTKVersion()}}
         results["isosurface"] = isosurface_scene(args.data, args.frames, args.out)
+        results["isosurface"]["load_average"] = os.getloadavg()[1]  # over the run's last 5 minutes
         with open(os.path.join(args.out, "isosurface.json"), "w") as f:
             json.dump(results, f, indent=1)
         with open(os.path.join(args.out, "isosurface.md"), "w") as f:
@@ -649,6 +650,7 @@ def main():
         results["scenes"].append(res)
     if not args.quick and os.path.isdir(args.data):
         results["isosurface"] = isosurface_scene(args.data, args.frames, args.out)
+        results["isosurface"]["load_average"] = os.getloadavg()[1]
     if not args.no_scaling:
         results["scaling"] = scaling(args.frames, args.quick)
         results["colormap"] = colormap_series(args.frames, args.quick)
