@@ -52,7 +52,8 @@ struct Shading
  * (unit length, towards the eye): with n the unit normal and, per light, L
  * its direction, d = max(0, -n.L) and R = L - 2 (n.L) n,
  *
- *   clamp(Ambient rgb + Diffuse rgb sum d C_L + Specular sum [d > 0] max(0, R.toEye)^SpecularPower C_L, 0, 1)
+ *   clamp(Ambient rgb + Diffuse rgb sum d C_L + Specular sum [d > 0] max(0, R.toEye)^SpecularPower
+ * C_L, 0, 1)
  *
  * per channel (specular colour white; 0^0 = 0). A zero normal gives the
  * ambient term. Disabled shading returns rgb. The surfaces are shaded flat,

@@ -27,7 +27,8 @@ struct SeriesCoefficients
   double Zeta[kOrder + 1][kOrder + 1] = {};
   SeriesCoefficients()
   {
-    auto binom = [](int n, int k) {
+    auto binom = [](int n, int k)
+    {
       long double r = 1;
       for (int i = 1; i <= k; ++i)
       {
@@ -148,7 +149,8 @@ double Dawson(double x)
   // exp(-(xp - i h)^2) = exp(-xp^2) exp(2 xp h)^i exp(-(i h)^2).
   constexpr double h = 0.2;
   constexpr int m = 33;
-  static const std::array<double, m + 1> gauss = [] {
+  static const std::array<double, m + 1> gauss = []
+  {
     std::array<double, m + 1> g{};
     for (int i = 0; i <= m; ++i)
     {
@@ -310,7 +312,8 @@ double PsiFromTable(const std::vector<float>& table, int n, PsiIndex kind, doubl
   const double fx = p.x * (n - 1.0), fy = p.y * (n - 1.0);
   const int i0 = std::min(static_cast<int>(fx), n - 2), j0 = std::min(static_cast<int>(fy), n - 2);
   const double wx = fx - i0, wy = fy - j0;
-  auto at = [&](int i, int j) { return static_cast<double>(table[static_cast<size_t>(j) * n + i]); };
+  auto at = [&](int i, int j)
+  { return static_cast<double>(table[static_cast<size_t>(j) * n + i]); };
   return (1 - wy) * ((1 - wx) * at(i0, j0) + wx * at(i0 + 1, j0)) +
     wy * ((1 - wx) * at(i0, j0 + 1) + wx * at(i0 + 1, j0 + 1));
 }

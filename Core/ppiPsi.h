@@ -20,7 +20,7 @@
 namespace ppi
 {
 /// Faddeeva-type helpers, double precision (relative error ~1e-15).
-double Erfcx(double x); // exp(x^2) erfc(x), x >= 0
+double Erfcx(double x);  // exp(x^2) erfc(x), x >= 0
 double Dawson(double x); // exp(-x^2) int_0^x exp(t^2) dt, x >= 0
 
 /// Psi(a, b) for a, b in [0, inf], relative error ~2e-15 everywhere.
@@ -49,8 +49,8 @@ std::vector<float> PsiSeriesCoefficients(int maxOrder);
 /// Index parameterisations of the Psi table: p in [0,1] from x = tau D in [0, inf].
 enum class PsiIndex
 {
-  Gamma, // Moreland: gamma = x / (1 + x)
-  Sqrt,  // u = 1 - 1/sqrt(1 + x): removes gamma's square-root edge (NOTES.md section 3)
+  Gamma,     // Moreland: gamma = x / (1 + x)
+  Sqrt,      // u = 1 - 1/sqrt(1 + x): removes gamma's square-root edge (NOTES.md section 3)
   FourthRoot // u = 1 - (1 + x)^(-1/4): also the first-order edge of Sqrt for x > (N-1)^2,
              // where Psi ~ v erfcx(a v) in v = 1 - u; the mapper's (max error 5.2e-6 at
              // 512^2 over the whole domain, 0 and infinity included, against Sqrt's 2.4e-4)

@@ -169,8 +169,8 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
     const double e[4] = { 0, 0, 1, 0 };
     Transform(clipToWorld, e, eye);
   }
-  const bool perspective = std::abs(eye[3]) >
-    1e-12 * (std::abs(eye[0]) + std::abs(eye[1]) + std::abs(eye[2]));
+  const bool perspective =
+    std::abs(eye[3]) > 1e-12 * (std::abs(eye[0]) + std::abs(eye[1]) + std::abs(eye[2]));
 
   // Per tetrahedron: barycentric half-spaces beta_k(x) = G_k . x + G_k[3],
   // and its pixel bounding box.
@@ -290,7 +290,8 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
   }
 
   std::atomic<int> next(0);
-  auto worker = [&]() {
+  auto worker = [&]()
+  {
     std::vector<Hit> hits;
     for (int k = next++; k < nbands; k = next++)
     {
@@ -332,7 +333,8 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
               const double tolB = 1e-12 * gn * dn, tolA = 1e-12 * (gn * on + std::abs(gq[3]));
               if (std::abs(B[q]) <= tolB)
               {
-                const bool positive = gq[0] > 0 || (gq[0] == 0 && (gq[1] > 0 || (gq[1] == 0 && gq[2] > 0)));
+                const bool positive =
+                  gq[0] > 0 || (gq[0] == 0 && (gq[1] > 0 || (gq[1] == 0 && gq[2] > 0)));
                 if (A[q] < -tolA || (A[q] <= tolA && !positive))
                 {
                   tout = -1.0;
@@ -445,7 +447,8 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
       }
     }
   };
-  int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int n =
+    threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
   for (int w = 1; w < n; ++w)
   {

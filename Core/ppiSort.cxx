@@ -77,9 +77,10 @@ void DepthSorter::SortPower(const double* spheres, const float* centroids, size_
 
 size_t DepthSorter::MemoryBytes() const
 {
-  return 4 * (this->Rank.capacity() + this->Heap.capacity() + this->InDegree.capacity() +
-           this->Keys.capacity() + this->KeysTmp.capacity() + this->OrderTmp.capacity() +
-           this->OrderTmp2.capacity()) +
+  return 4 *
+    (this->Rank.capacity() + this->Heap.capacity() + this->InDegree.capacity() +
+      this->Keys.capacity() + this->KeysTmp.capacity() + this->OrderTmp.capacity() +
+      this->OrderTmp2.capacity()) +
     this->Behind.capacity();
 }
 
@@ -205,10 +206,11 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   order.reserve(n);
   this->Heap.clear();
   auto later = [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; };
-  size_t scan = 0;  // priority position: every free cell ahead of it is flagged free
+  size_t scan = 0;   // priority position: every free cell ahead of it is flagged free
   size_t oldest = 0; // priority position of the first cell not yet output
   size_t cycles = 0;
-  auto release = [&](uint32_t c) {
+  auto release = [&](uint32_t c)
+  {
     if (this->Rank[c] < scan)
     {
       this->Heap.push_back(c);
@@ -268,12 +270,12 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
 namespace ppi
 {
 void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
-  const std::vector<float>& nodes, const float* planes, const float* points,
-  const uint32_t* tets, const double eye[3], const double direction[3], bool perspective,
-  std::vector<uint32_t>& pieces)
+  const std::vector<float>& nodes, const float* planes, const float* points, const uint32_t* tets,
+  const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& pieces)
 {
   pieces.clear(); // keeps its capacity: no allocation once grown
-  const auto add = [&pieces](uint32_t cell, uint32_t interval) {
+  const auto add = [&pieces](uint32_t cell, uint32_t interval)
+  {
     pieces.push_back(cell);
     pieces.push_back(interval);
   };
@@ -291,16 +293,16 @@ void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, 
     {
       const float* g = planes + 16 * c + 4 * k;
       const double s = points[4 * tets[4 * c + k] + 3];
-      value += s * (perspective
-          ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
-          : g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
+      value += s *
+        (perspective ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
+                     : g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
     }
     // the interval holding that value (parallel: above all when s grows along the view)
     uint32_t holding;
     if (perspective)
     {
-      holding = static_cast<uint32_t>(
-        std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
+      holding =
+        static_cast<uint32_t>(std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
     }
     else
     {

@@ -32,8 +32,8 @@ public:
    * The same with power distances: spheres holds xyz = circumcentre, w =
    * |c|^2 - r^2 (the power of the origin; stays moderate for the huge spheres
    * of slivers) per cell, in double; depth = |eye|^2 - 2 eye.c + w
-   * = |c - eye|^2 - r^2 (perspective) or dot(c, direction) (parallel). For a Delaunay mesh this order is a correct
-   * visibility order (Edelsbrunner 1989); for other meshes it is a heuristic
+   * = |c - eye|^2 - r^2 (perspective) or dot(c, direction) (parallel). For a Delaunay mesh this
+   * order is a correct visibility order (Edelsbrunner 1989); for other meshes it is a heuristic
    * that, unlike the centroid, accounts for cell size. Ties (cospherical
    * cells) keep the centroid order.
    */
@@ -87,9 +87,8 @@ constexpr uint32_t PieceClip = 0x80000000u;
  * xyz and scalar per point; tets: 4 point ids per cell.
  */
 void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
-  const std::vector<float>& nodes, const float* planes, const float* points,
-  const uint32_t* tets, const double eye[3], const double direction[3], bool perspective,
-  std::vector<uint32_t>& pieces);
+  const std::vector<float>& nodes, const float* planes, const float* points, const uint32_t* tets,
+  const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& pieces);
 }
 
 #endif

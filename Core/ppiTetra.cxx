@@ -30,12 +30,12 @@ double TetHalfSpaces(const double p[4][3], double g[16])
   double e[3][3];
   Edges(p, e);
   // rows of the inverse of [e1 e2 e3] (as columns) = cross products / det
-  const double c0[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1], e[1][2] * e[2][0] - e[1][0] * e[2][2],
-    e[1][0] * e[2][1] - e[1][1] * e[2][0] };
-  const double c1[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1], e[2][2] * e[0][0] - e[2][0] * e[0][2],
-    e[2][0] * e[0][1] - e[2][1] * e[0][0] };
-  const double c2[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
-    e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+  const double c0[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
+    e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
+  const double c1[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
+    e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
+  const double c2[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
+    e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
   const double det = e[0][0] * c0[0] + e[0][1] * c0[1] + e[0][2] * c0[2];
   if (!(std::abs(det) > 0) || !std::isfinite(det))
   {

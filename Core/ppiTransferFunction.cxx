@@ -5,7 +5,8 @@
 
 namespace ppi
 {
-std::vector<size_t> KeyNodes(const TransferFunction& tf, double colourTolerance, double tauTolerance)
+std::vector<size_t> KeyNodes(
+  const TransferFunction& tf, double colourTolerance, double tauTolerance)
 {
   const size_t n = tf.Nodes.size();
   std::vector<size_t> kept;
@@ -14,7 +15,8 @@ std::vector<size_t> KeyNodes(const TransferFunction& tf, double colourTolerance,
     return kept;
   }
   // is every node strictly between a and b on the straight line from a to b?
-  const auto straight = [&tf, colourTolerance, tauTolerance](size_t a, size_t b) {
+  const auto straight = [&tf, colourTolerance, tauTolerance](size_t a, size_t b)
+  {
     const double xa = tf.Nodes[a], xb = tf.Nodes[b];
     const auto& va = tf.Values[a];
     const auto& vb = tf.Values[b];
@@ -121,8 +123,8 @@ double ScalarFrame::operator()(double x) const
   return std::max(-Limit, std::min(Limit, y));
 }
 
-void NodeBrackets(const std::vector<float>& nodes, const float* values, size_t count,
-  size_t stride, std::vector<uint32_t>& brackets)
+void NodeBrackets(const std::vector<float>& nodes, const float* values, size_t count, size_t stride,
+  std::vector<uint32_t>& brackets)
 {
   brackets.resize(2 * count);
   for (size_t i = 0; i < count; ++i)

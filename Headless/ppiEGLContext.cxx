@@ -204,7 +204,8 @@ bool ppiEGLContext::TryDisplay(EGLDisplay display, const std::string& platform, 
     error = platform + ": eglInitialize failed (" + EGLErrorName(egl.GetError()) + ")";
     return false;
   }
-  auto fail = [&](const char* what) {
+  auto fail = [&](const char* what)
+  {
     error = platform + ": " + what + " (" + EGLErrorName(egl.GetError()) + ")";
     if (this->Context != EGL_NO_CONTEXT)
     {
@@ -224,8 +225,8 @@ bool ppiEGLContext::TryDisplay(EGLDisplay display, const std::string& platform, 
     return fail("eglBindAPI(EGL_OPENGL_API) failed");
   }
   const char* displayExtensions = egl.QueryString(display, EGL_EXTENSIONS);
-  const bool surfaceless = displayExtensions &&
-    std::strstr(displayExtensions, "EGL_KHR_surfaceless_context") != nullptr;
+  const bool surfaceless =
+    displayExtensions && std::strstr(displayExtensions, "EGL_KHR_surfaceless_context") != nullptr;
   // A pbuffer-capable config when the display cannot go surfaceless.
   EGLint configAttributes[] = { EGL_SURFACE_TYPE, surfaceless ? 0 : EGL_PBUFFER_BIT, EGL_RED_SIZE,
     8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24,
@@ -321,7 +322,8 @@ bool ppiEGLContext::Create(int deviceIndex)
   {
     errors.emplace_back("no EGL device platform (EGL_EXT_platform_device)");
   }
-  auto tryDevice = [&](const std::pair<EGLDeviceEXT, int>& device, bool isSoftware) {
+  auto tryDevice = [&](const std::pair<EGLDeviceEXT, int>& device, bool isSoftware)
+  {
     std::ostringstream platform;
     platform << "EGL device " << device.second << (isSoftware ? " (software)" : "");
     std::string error;

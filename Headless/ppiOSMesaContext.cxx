@@ -148,8 +148,8 @@ bool ppiOSMesaContext::Create()
     return false;
   }
   this->Buffer.assign(4 * BufferSize * BufferSize, 0);
-  if (!osmesa.MakeCurrent(this->Context, this->Buffer.data(), GL_UNSIGNED_BYTE_,
-        BufferSize, BufferSize))
+  if (!osmesa.MakeCurrent(
+        this->Context, this->Buffer.data(), GL_UNSIGNED_BYTE_, BufferSize, BufferSize))
   {
     osmesa.DestroyContext(this->Context);
     this->Context = nullptr;

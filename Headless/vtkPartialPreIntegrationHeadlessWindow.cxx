@@ -36,7 +36,7 @@ public:
 
   bool Failed = false; // InitializeContext failed; do not retry every render
   std::string Error;
-  std::string Skipped; // why the platforms tried before the one in use failed
+  std::string Skipped;   // why the platforms tried before the one in use failed
   std::string InitError; // why VTK's OpenGL initialisation failed
   std::string Description;
 };
@@ -65,8 +65,7 @@ void vtkPartialPreIntegrationHeadlessWindow::PrintSelf(ostream& os, vtkIndent in
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ContextType: " << GetContextTypeAsString(this->ContextType) << "\n";
   os << indent << "DeviceIndex: " << this->DeviceIndex << "\n";
-  os << indent << "ActiveContextType: " << GetContextTypeAsString(this->ActiveContextType)
-     << "\n";
+  os << indent << "ActiveContextType: " << GetContextTypeAsString(this->ActiveContextType) << "\n";
   os << indent << "ContextDescription: " << this->Impl->Description << "\n";
   os << indent << "ContextError: " << this->Impl->Error << "\n";
   os << indent << "SkippedContexts: " << this->Impl->Skipped << "\n";
@@ -167,8 +166,8 @@ bool vtkPartialPreIntegrationHeadlessWindow::InitializeContext()
       {
         const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
         const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-        I.Description = platform + ", " + (version ? version : "?") + ", " +
-          (renderer ? renderer : "?");
+        I.Description =
+          platform + ", " + (version ? version : "?") + ", " + (renderer ? renderer : "?");
         I.Error.clear();
         I.Skipped = errors;
         I.Skipped += (I.Skipped.empty() || skippedHere.empty() ? "" : "; ") + skippedHere;
@@ -218,8 +217,8 @@ void vtkPartialPreIntegrationHeadlessWindow::OpenGLInitContext()
     this->Initialized = true;
     GLfloat range[2] = { 1, 1 };
     this->MaximumHardwareLineWidth = 1;
-    glGetFloatv(this->LineSmoothing ? GL_SMOOTH_LINE_WIDTH_RANGE : GL_ALIASED_LINE_WIDTH_RANGE,
-      range);
+    glGetFloatv(
+      this->LineSmoothing ? GL_SMOOTH_LINE_WIDTH_RANGE : GL_ALIASED_LINE_WIDTH_RANGE, range);
     if (glGetError() == GL_NO_ERROR)
     {
       this->MaximumHardwareLineWidth = range[1];

@@ -43,7 +43,7 @@
 
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkPartialPreIntegrationHeadlessModule.h" // for export macro
-#include "vtkWrappingHints.h"                        // for VTK_NEWINSTANCE
+#include "vtkWrappingHints.h"                       // for VTK_NEWINSTANCE
 
 class VTKPARTIALPREINTEGRATIONHEADLESS_EXPORT vtkPartialPreIntegrationHeadlessWindow
   : public vtkGenericOpenGLRenderWindow

@@ -65,8 +65,8 @@ int IsosurfacesFromProperty(vtkVolumeProperty* property, double opacity, const d
   return nan;
 }
 
-int LightsFromCollection(vtkLightCollection* lights, const vtkMatrix4x4* toCoordinates,
-  std::vector<Light>& out)
+int LightsFromCollection(
+  vtkLightCollection* lights, const vtkMatrix4x4* toCoordinates, std::vector<Light>& out)
 {
   out.clear();
   int positional = 0;
@@ -93,10 +93,9 @@ int LightsFromCollection(vtkLightCollection* lights, const vtkMatrix4x4* toCoord
     Light l;
     for (int r = 0; r < 3; ++r)
     {
-      l.Direction[r] = toCoordinates
-        ? toCoordinates->GetElement(r, 0) * d[0] + toCoordinates->GetElement(r, 1) * d[1] +
-          toCoordinates->GetElement(r, 2) * d[2]
-        : d[r];
+      l.Direction[r] = toCoordinates ? toCoordinates->GetElement(r, 0) * d[0] +
+          toCoordinates->GetElement(r, 1) * d[1] + toCoordinates->GetElement(r, 2) * d[2]
+                                     : d[r];
     }
     const double length = std::sqrt(l.Direction[0] * l.Direction[0] +
       l.Direction[1] * l.Direction[1] + l.Direction[2] * l.Direction[2]);

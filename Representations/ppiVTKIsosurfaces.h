@@ -38,8 +38,8 @@ int IsosurfacesFromProperty(vtkVolumeProperty* property, double opacity, const d
  * taken as such a directional light (no attenuation, no cone). Returns the
  * number of positional lights.
  */
-int LightsFromCollection(vtkLightCollection* lights, const vtkMatrix4x4* toCoordinates,
-  std::vector<Light>& out);
+int LightsFromCollection(
+  vtkLightCollection* lights, const vtkMatrix4x4* toCoordinates, std::vector<Light>& out);
 }
 
 #endif

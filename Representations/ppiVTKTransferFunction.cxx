@@ -12,8 +12,8 @@
 
 namespace ppi
 {
-bool SelectScalars(vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection,
-  std::string& error)
+bool SelectScalars(
+  vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection, std::string& error)
 {
   selection = ScalarSelection();
   const int n = array->GetNumberOfComponents();

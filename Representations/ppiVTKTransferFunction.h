@@ -40,8 +40,8 @@ struct ScalarSelection
 
 /// The selection for array under property. false with a message for one that
 /// cannot be rendered (a component beyond the array, RGBCOLORS mode).
-bool SelectScalars(vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection,
-  std::string& error);
+bool SelectScalars(
+  vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection, std::string& error);
 
 /// values[i] = the selected value of tuple ids[i] (all tuples when ids is
 /// nullptr), in double.

@@ -122,7 +122,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   vtkOpenGLClearErrorMacro();
   Internals::Profile profile(this);
 
-  vtkUnstructuredGrid* input = I.Tetrahedra(this, vtkUnstructuredGrid::SafeDownCast(this->GetInput()));
+  vtkUnstructuredGrid* input =
+    I.Tetrahedra(this, vtkUnstructuredGrid::SafeDownCast(this->GetInput()));
   vtkVolumeProperty* property = volume->GetProperty();
   if (!input)
   {
@@ -145,8 +146,8 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   const bool newContext = I.Context != win;
   const bool geometryChanged = I.UpdateMesh(this, input, win);
   bool scalarsChanged = false, surfacesChanged = false, tfChanged = false;
-  if (!I.UpdateScalars(this, scalars, cellFlag == 1, property, geometryChanged || newContext,
-        scalarsChanged) ||
+  if (!I.UpdateScalars(
+        this, scalars, cellFlag == 1, property, geometryChanged || newContext, scalarsChanged) ||
     I.Tets.empty() || !I.UpdateIsosurfaces(this, property, surfacesChanged) ||
     !I.UpdateTransferFunction(
       this, property, scalarsChanged || newContext || surfacesChanged, tfChanged) ||

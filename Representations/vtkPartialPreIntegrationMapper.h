@@ -192,7 +192,8 @@ public:
   vtkBooleanMacro(IsosurfacesInVolume, bool);
   vtkSetClampMacro(IsosurfaceOpacity, double, -1.0, 1.0);
   vtkGetMacro(IsosurfaceOpacity, double);
-  /// The number of isosurfaces the last render drew (0: the feature was off or had no usable value).
+  /// The number of isosurfaces the last render drew (0: the feature was off or had no usable
+  /// value).
   vtkGetMacro(LastRenderIsosurfaces, int);
   /// The number of lights the last render lit the isosurfaces with (0: unlit or no surfaces).
   vtkGetMacro(LastRenderLights, int);

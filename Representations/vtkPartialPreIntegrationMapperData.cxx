@@ -27,7 +27,8 @@
 #include <cmath>
 
 // Other cells than tetrahedra: tetrahedralize (as ParaView's volume representation does).
-vtkUnstructuredGrid* vtkPartialPreIntegrationMapper::Internals::Tetrahedra(Mapper* self, vtkUnstructuredGrid* input)
+vtkUnstructuredGrid* vtkPartialPreIntegrationMapper::Internals::Tetrahedra(
+  Mapper* self, vtkUnstructuredGrid* input)
 {
   if (!input || input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
   {
@@ -60,7 +61,8 @@ vtkUnstructuredGrid* vtkPartialPreIntegrationMapper::Internals::Tetrahedra(Mappe
 }
 
 // The points (re-centred, float), the cells that are drawn and what the sorts need of them.
-bool vtkPartialPreIntegrationMapper::Internals::UpdateMesh(Mapper* self, vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* win)
+bool vtkPartialPreIntegrationMapper::Internals::UpdateMesh(
+  Mapper* self, vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* win)
 {
   vtkPoints* pts = input->GetPoints();
   const vtkMTimeType geometryTime =
@@ -125,8 +127,7 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateMesh(Mapper* self, vtkUnst
     }
     for (int j = 0; j < 3; ++j)
     {
-      this->Centroids.push_back(
-        static_cast<float>(0.25 * (q[0][j] + q[1][j] + q[2][j] + q[3][j])));
+      this->Centroids.push_back(static_cast<float>(0.25 * (q[0][j] + q[1][j] + q[2][j] + q[3][j])));
       this->Spheres.push_back(centre[j]);
     }
     this->Spheres.push_back(power);
@@ -145,9 +146,8 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateMesh(Mapper* self, vtkUnst
 // The scalar of each point (or drawn cell): the selected value of each tuple
 // (ppi::SelectScalars), computed in double and stored in float in the frame of
 // the data's finite range (ppi::ScalarFrame), whatever their offset from zero.
-bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self,
-  vtkDataArray* scalars, bool cellData, vtkVolumeProperty* property,
-  bool force, bool& changed)
+bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self, vtkDataArray* scalars,
+  bool cellData, vtkVolumeProperty* property, bool force, bool& changed)
 {
   ppi::ScalarSelection selection;
   std::string error;
@@ -155,8 +155,9 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self,
   {
     if (error != this->ReportedScalarError) // once, not every frame
     {
-      vtkErrorWithObjectMacro(self, "Cannot volume render the array "
-          << (scalars->GetName() ? scalars->GetName() : "(unnamed)") << ": " << error);
+      vtkErrorWithObjectMacro(self,
+        "Cannot volume render the array " << (scalars->GetName() ? scalars->GetName() : "(unnamed)")
+                                          << ": " << error);
       this->ReportedScalarError = error;
     }
     return false;
@@ -226,8 +227,9 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateIsosurfaces(
     {
       if (!this->WarnedCellDataSurfaces)
       {
-        vtkWarningWithObjectMacro(self, "Isosurfaces of cell scalars are not drawn (the scalar "
-                                        "is constant in each cell)");
+        vtkWarningWithObjectMacro(self,
+          "Isosurfaces of cell scalars are not drawn (the scalar "
+          "is constant in each cell)");
         this->WarnedCellDataSurfaces = true;
       }
     }
@@ -239,8 +241,8 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateIsosurfaces(
   }
   if (nan && nan != this->ReportedNaNIsoValues)
   {
-    vtkWarningWithObjectMacro(self, << nan << " isosurface value" << (nan > 1 ? "s are" : " is")
-                                    << " NaN and ignored");
+    vtkWarningWithObjectMacro(
+      self, << nan << " isosurface value" << (nan > 1 ? "s are" : " is") << " NaN and ignored");
   }
   this->ReportedNaNIsoValues = nan;
   changed = next.Values != this->Surfaces.Values || next.Colours != this->Surfaces.Colours ||
@@ -368,8 +370,8 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
 
 // The camera in double: model (re-centred) to view, view to clip, the eye in
 // model coordinates; the image size for this render's sample distance.
-bool vtkPartialPreIntegrationMapper::Internals::SetUpFrame(Mapper* self, vtkRenderer* renderer, vtkVolume* volume,
-  vtkOpenGLRenderWindow* win, Frame& frame)
+bool vtkPartialPreIntegrationMapper::Internals::SetUpFrame(
+  Mapper* self, vtkRenderer* renderer, vtkVolume* volume, vtkOpenGLRenderWindow* win, Frame& frame)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
   frame.Perspective = !camera->GetParallelProjection();
@@ -484,7 +486,8 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame
     for (size_t k = 0; frame.Surfaces && k + 1 < this->Pieces.size(); k += 2)
     {
       const uint32_t j = this->Pieces[k + 1] & ~ppi::PieceClip;
-      if ((this->Pieces[k + 1] & ppi::PieceClip) && j > 0 && this->NodeSurfaces[4 * (j - 1) + 3] > 0)
+      if ((this->Pieces[k + 1] & ppi::PieceClip) && j > 0 &&
+        this->NodeSurfaces[4 * (j - 1) + 3] > 0)
       {
         this->Pieces[kept++] = this->Pieces[k];
         this->Pieces[kept++] = this->Pieces[k + 1];
@@ -511,7 +514,8 @@ void vtkPartialPreIntegrationMapper::Internals::UpdateLights(
   const int count = static_cast<int>(this->Lights.size());
   if ((positional || count > MaxLights) && !this->WarnedLights)
   {
-    vtkWarningWithObjectMacro(self, "Isosurfaces are lit by directional lights only, at most "
+    vtkWarningWithObjectMacro(self,
+      "Isosurfaces are lit by directional lights only, at most "
         << MaxLights << ": " << positional << " positional light(s) lit as directional, "
         << std::max(0, count - MaxLights) << " light(s) beyond the first " << MaxLights
         << " ignored");

@@ -118,7 +118,8 @@ void vtkPartialPreIntegrationMapper::Internals::Upload(
 }
 
 // The Psi table: built once per size in the process, uploaded once per size.
-void vtkPartialPreIntegrationMapper::Internals::UpdatePsiTable(Mapper* self, vtkOpenGLRenderWindow* win, Frame& frame)
+void vtkPartialPreIntegrationMapper::Internals::UpdatePsiTable(
+  Mapper* self, vtkOpenGLRenderWindow* win, Frame& frame)
 {
   frame.NeedPsi = self->IntegrationMode == Mapper::PARTIAL_PRE_INTEGRATION && !this->ConstantTau &&
     !this->Surfaces.SurfacesOnly;
@@ -144,7 +145,8 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePsiTable(Mapper* self, vtk
 
 // Opaque geometry in this renderer: segments stop at its depth (not in a
 // multisampled window, whose depth cannot be copied as it is).
-bool vtkPartialPreIntegrationMapper::Internals::HasOpaqueGeometry(Mapper* self, vtkRenderer* renderer)
+bool vtkPartialPreIntegrationMapper::Internals::HasOpaqueGeometry(
+  Mapper* self, vtkRenderer* renderer)
 {
   bool opaque = false;
   vtkPropCollection* props = renderer->GetViewProps();
@@ -163,8 +165,9 @@ bool vtkPartialPreIntegrationMapper::Internals::HasOpaqueGeometry(Mapper* self, 
   {
     if (!this->WarnedMultisample)
     {
-      vtkWarningWithObjectMacro(self, "Opaque geometry is not cut into the volume in a "
-                                      "multisampled window; use SetMultiSamples(0)");
+      vtkWarningWithObjectMacro(self,
+        "Opaque geometry is not cut into the volume in a "
+        "multisampled window; use SetMultiSamples(0)");
       this->WarnedMultisample = true;
     }
     opaque = false;
@@ -174,7 +177,8 @@ bool vtkPartialPreIntegrationMapper::Internals::HasOpaqueGeometry(Mapper* self, 
 
 // The shader program for this frame's features. Every constant the shaders
 // share with C++ is written here, from its one C++ source.
-bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame)
+bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
+  Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame)
 {
   const bool constantTau = this->ConstantTau && self->IntegrationMode != Mapper::AVERAGE;
   std::ostringstream defines;
@@ -249,7 +253,8 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(Mapper* self, vtkOp
 }
 
 // The depth the opaque passes left in the framebuffer we are drawing into.
-void vtkPartialPreIntegrationMapper::Internals::CopyOpaqueDepth(vtkOpenGLRenderWindow* win, const Frame& frame)
+void vtkPartialPreIntegrationMapper::Internals::CopyOpaqueDepth(
+  vtkOpenGLRenderWindow* win, const Frame& frame)
 {
   const int* size = frame.ViewSize;
   vtkTextureObject* depth = this->DepthTexture;
@@ -347,8 +352,7 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     if (frame.NeedPsi)
     {
       const int pn = this->PsiTextureSize;
-      const float psiMap[2] = { static_cast<float>((pn - 1.0) / pn),
-        static_cast<float>(0.5 / pn) };
+      const float psiMap[2] = { static_cast<float>((pn - 1.0) / pn), static_cast<float>(0.5 / pn) };
       prog->SetUniform2f("psiMap", psiMap);
       this->PsiTexture->Activate();
       prog->SetUniformi("psiTexture", this->PsiTexture->GetTextureUnit());
@@ -424,7 +428,8 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
 }
 
 // Composites the volume's image over the renderer's (magnified when coarser).
-void vtkPartialPreIntegrationMapper::Internals::CompositeImage(vtkOpenGLRenderWindow* win, const Frame& frame)
+void vtkPartialPreIntegrationMapper::Internals::CompositeImage(
+  vtkOpenGLRenderWindow* win, const Frame& frame)
 {
   if (!this->Composite)
   {

@@ -48,15 +48,15 @@ public:
   struct Frame
   {
     bool Perspective = true;
-    int ViewSize[2] = { 0, 0 };   // the renderer's tile
+    int ViewSize[2] = { 0, 0 }; // the renderer's tile
     int ViewOrigin[2] = { 0, 0 };
-    int ImageSize[2] = { 0, 0 };  // the volume's image (ViewSize / SampleDistance)
+    int ImageSize[2] = { 0, 0 }; // the volume's image (ViewSize / SampleDistance)
     double SampleDistance = 1.0;
     vtkNew<vtkMatrix4x4> MCVC;    // re-centred model to view
     vtkMatrix4x4* VCDC = nullptr; // view to clip (the camera's)
     double NearPlaneVC[4] = { 0, 0, 0, 0 };
     double EyeVC[3] = { 0, 0, 0 };
-    double EyeMC[4] = { 0, 0, 0, 1 }; // the eye (parallel: unused) in re-centred model coordinates
+    double EyeMC[4] = { 0, 0, 0, 1 };  // the eye (parallel: unused) in re-centred model coordinates
     double DirMC[4] = { 0, 0, -1, 0 }; // the direction of view there
     bool Split = false;
     bool Opaque = false;
@@ -85,10 +85,12 @@ public:
   vtkUnstructuredGrid* Tetrahedra(Mapper* self, vtkUnstructuredGrid* input);
   void UseWindow(vtkOpenGLRenderWindow* win);
   bool UpdateMesh(Mapper* self, vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* win);
-  bool UpdateScalars(Mapper* self, vtkDataArray* scalars, bool cellData, vtkVolumeProperty* property, bool force, bool& changed);
+  bool UpdateScalars(Mapper* self, vtkDataArray* scalars, bool cellData,
+    vtkVolumeProperty* property, bool force, bool& changed);
   bool UpdateIsosurfaces(Mapper* self, vtkVolumeProperty* property, bool& changed);
   bool UpdateTransferFunction(Mapper* self, vtkVolumeProperty* property, bool force, bool& changed);
-  void Upload(Mapper* self, bool geometry, bool scalars, bool transferFunction, vtkDataArray* array);
+  void Upload(
+    Mapper* self, bool geometry, bool scalars, bool transferFunction, vtkDataArray* array);
   void UpdatePsiTable(Mapper* self, vtkOpenGLRenderWindow* win, Frame& frame);
   bool SetUpFrame(Mapper* self, vtkRenderer* renderer, vtkVolume* volume,
     vtkOpenGLRenderWindow* win, Frame& frame);
@@ -107,19 +109,19 @@ public:
 
   // CPU copy of the mesh, re-centred on Center for float precision
   double Center[3] = { 0, 0, 0 };
-  std::vector<float> Points;         // xyz + point scalar (in ValueFrame)
-  std::vector<uint32_t> Tets;        // 4 point ids per drawn cell
-  std::vector<float> CellScalars;    // per drawn cell, when cell data (in ValueFrame)
-  std::vector<float> Centroids;      // xyz per drawn cell
-  std::vector<double> Spheres;       // circumcentre xyz, |c|^2 - r^2 per drawn cell
-  std::vector<float> Planes;         // barycentric half-spaces, 16 per drawn cell
-  std::vector<int32_t> Neighbors;    // 4 per drawn cell, built on demand (topological sort)
+  std::vector<float> Points;      // xyz + point scalar (in ValueFrame)
+  std::vector<uint32_t> Tets;     // 4 point ids per drawn cell
+  std::vector<float> CellScalars; // per drawn cell, when cell data (in ValueFrame)
+  std::vector<float> Centroids;   // xyz per drawn cell
+  std::vector<double> Spheres;    // circumcentre xyz, |c|^2 - r^2 per drawn cell
+  std::vector<float> Planes;      // barycentric half-spaces, 16 per drawn cell
+  std::vector<int32_t> Neighbors; // 4 per drawn cell, built on demand (topological sort)
   std::vector<uint32_t> PowerOrder;
-  std::vector<vtkIdType> CellIds;    // input cell id per drawn cell
-  std::vector<uint32_t> Order;       // drawn cells, back to front
-  std::vector<uint32_t> PointNodes;  // per point (or cell): ppi::NodeBrackets
-  std::vector<uint32_t> CellNodes;   // per drawn cell: ppi::CellNodes
-  std::vector<uint32_t> Pieces;      // what is drawn, back to front: cell, interval (ppi::OrderPieces)
+  std::vector<vtkIdType> CellIds;   // input cell id per drawn cell
+  std::vector<uint32_t> Order;      // drawn cells, back to front
+  std::vector<uint32_t> PointNodes; // per point (or cell): ppi::NodeBrackets
+  std::vector<uint32_t> CellNodes;  // per drawn cell: ppi::CellNodes
+  std::vector<uint32_t> Pieces; // what is drawn, back to front: cell, interval (ppi::OrderPieces)
   // what Order and Pieces were made for: reused while the view and the data stay the same
   // (NaN: nothing made yet; NaN never compares equal, no allocation per frame)
   std::array<double, 10> OrderKey = NoKey<10>();
@@ -129,10 +131,10 @@ public:
   vtkMTimeType TetrahedralizedTime = 0;
   vtkIdType NonFiniteScalars = 0;
   bool CellData = false;
-  double ScalarRange[2] = { 0, 1 };   // of the finite values, in data units
-  ppi::ScalarFrame ValueFrame;             // data units -> what float32 holds on the GPU
-  ppi::ScalarSelection Selection;     // which value of each tuple
-  std::string ReportedScalarError;    // the last unusable selection reported
+  double ScalarRange[2] = { 0, 1 }; // of the finite values, in data units
+  ppi::ScalarFrame ValueFrame;      // data units -> what float32 holds on the GPU
+  ppi::ScalarSelection Selection;   // which value of each tuple
+  std::string ReportedScalarError;  // the last unusable selection reported
 
   // what the uploaded state was built from
   vtkMTimeType GeometryTime = 0;
@@ -143,25 +145,26 @@ public:
   int Channels = 0;
   vtkVolumeProperty* Property = nullptr;
   int Convention = -1;
-  ppi::TransferFunction TF;      // what the GPU integrates (and the reference)
-  bool NeedsSplit = false;       // some node strictly inside some cell's scalar range
-  bool ConstantTau = false;      // one attenuation everywhere
+  ppi::TransferFunction TF; // what the GPU integrates (and the reference)
+  bool NeedsSplit = false;  // some node strictly inside some cell's scalar range
+  bool ConstantTau = false; // one attenuation everywhere
   int TransferFunctionSamples = 0;
   int PsiTextureSize = 0;
   vtkOpenGLRenderWindow* Context = nullptr;
 
   // isosurfaces: those asked for (values in ValueFrame), and the nodes that are one
   ppi::Isosurfaces Surfaces;
-  int SurfaceNodes = 0;            // nodes that carry a surface
-  int ReportedNaNIsoValues = 0;    // the NaN iso values last warned about
+  int SurfaceNodes = 0;         // nodes that carry a surface
+  int ReportedNaNIsoValues = 0; // the NaN iso values last warned about
   bool WarnedCellDataSurfaces = false;
   bool WarnedLights = false;
-  std::vector<ppi::Light> Lights;  // this frame's, view coordinates
+  std::vector<ppi::Light> Lights; // this frame's, view coordinates
 
   ppi::GLTextureBuffer PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB,
     NodeSurfaceTB;
   std::vector<float> NodePositions, NodeValues; // the key nodes (and iso values), as uploaded
-  std::vector<float> NodeSurfaces; // per node: rgb, opacity of its isosurface (0: none); empty without
+  std::vector<float>
+    NodeSurfaces; // per node: rgb, opacity of its isosurface (0: none); empty without
   vtkNew<vtkTextureObject> PsiTexture;
   vtkNew<vtkTextureObject> DepthTexture; // opaque geometry's depth, this viewport
   int DepthSize[2] = { 0, 0 };

@@ -9,11 +9,11 @@
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetTriangleFilter.h"
-#include "vtkNew.h"
 #include "vtkFloatArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -50,8 +50,9 @@ void vtkPartialPreIntegrationReference::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(active scalars)") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "OpaqueDepth: " << (this->OpaqueDepth ? "set" : "none") << "\n";
-  os << indent << "AttenuationConvention: "
-     << (this->AttenuationConvention == 0 ? "Linear" : "Logarithmic") << "\n";
+  os << indent
+     << "AttenuationConvention: " << (this->AttenuationConvention == 0 ? "Linear" : "Logarithmic")
+     << "\n";
   os << indent << "IsosurfacesInVolume: " << this->IsosurfacesInVolume << "\n";
   os << indent << "IsosurfaceOpacity: " << this->IsosurfaceOpacity << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";
@@ -68,7 +69,8 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
     return false;
   }
   vtkNew<vtkDataSetTriangleFilter> tetrahedralize;
-  if (input->GetNumberOfCells() > 0 && (!input->IsHomogeneous() || input->GetCellType(0) != VTK_TETRA))
+  if (input->GetNumberOfCells() > 0 &&
+    (!input->IsHomogeneous() || input->GetCellType(0) != VTK_TETRA))
   {
     // as the mapper does
     tetrahedralize->SetInputData(input);
@@ -154,9 +156,8 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
     }
   }
   ppi::TransferFunction tf;
-  const ppi::Attenuation convention = this->AttenuationConvention == 0
-    ? ppi::Attenuation::Linear
-    : ppi::Attenuation::Logarithmic;
+  const ppi::Attenuation convention =
+    this->AttenuationConvention == 0 ? ppi::Attenuation::Linear : ppi::Attenuation::Logarithmic;
   if (!ppi::TransferFunctionFromProperty(property, range, convention, 4096, tf, error))
   {
     vtkErrorMacro("Invalid volume property: " << error);

@@ -88,8 +88,8 @@ public:
    * transparent black background) into rgba. Returns false with an error for
    * bad input.
    */
-  bool Render(vtkUnstructuredGrid* input, vtkVolumeProperty* property, vtkCamera* camera,
-    int width, int height, vtkFloatArray* rgba);
+  bool Render(vtkUnstructuredGrid* input, vtkVolumeProperty* property, vtkCamera* camera, int width,
+    int height, vtkFloatArray* rgba);
 
 protected:
   vtkPartialPreIntegrationReference() = default;

@@ -2,8 +2,8 @@
 // vtkPartialPreIntegrationMapper into a PNG, headless by default (EGL, then
 // OSMesa; no X server needed), and prints the frame times. `ppi-render --help`.
 #include "ppiRenderInput.h"
-#include "ppiRenderOptions.h"
 #include "ppiRenderLog.h"
+#include "ppiRenderOptions.h"
 #include "ppiRenderTransferFunction.h"
 
 #include "vtkCamera.h"
@@ -40,7 +40,6 @@ namespace
 {
 using namespace ppirender;
 
-
 // The float image, rows flipped to top-first.
 bool WriteFloatImage(const std::string& path, vtkFloatArray* rgba, int w, int h, std::string& error)
 {
@@ -50,8 +49,8 @@ bool WriteFloatImage(const std::string& path, vtkFloatArray* rgba, int w, int h,
     std::memcpy(&rows[static_cast<size_t>(h - 1 - y) * w * 4],
       rgba->GetPointer(static_cast<vtkIdType>(y) * w * 4), sizeof(float) * 4 * w);
   }
-  const bool npy = vtksys::SystemTools::LowerCase(
-                     vtksys::SystemTools::GetFilenameLastExtension(path)) == ".npy";
+  const bool npy =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path)) == ".npy";
   std::ofstream out(path, std::ios::binary);
   if (!out)
   {
@@ -60,8 +59,8 @@ bool WriteFloatImage(const std::string& path, vtkFloatArray* rgba, int w, int h,
   }
   if (npy)
   {
-    std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" +
-      std::to_string(h) + ", " + std::to_string(w) + ", 4), }";
+    std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(h) +
+      ", " + std::to_string(w) + ", 4), }";
     const size_t total = 10 + header.size() + 1;
     header.append((64 - total % 64) % 64, ' ');
     header += '\n';
@@ -95,7 +94,8 @@ bool WriteFloatImage(const std::string& path, vtkFloatArray* rgba, int w, int h,
   return true;
 }
 
-double Milliseconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
+double Milliseconds(
+  std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
 {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
@@ -103,14 +103,16 @@ double Milliseconds(std::chrono::steady_clock::time_point a, std::chrono::steady
 int Run(const Options& o)
 {
   ppirender::OutputWindow* log = ppirender::OutputWindow::Install();
-  auto say = [&](const char* format, auto... args) {
+  auto say = [&](const char* format, auto... args)
+  {
     if (!o.Quiet)
     {
       std::printf(format, args...);
       std::fflush(stdout);
     }
   };
-  auto fail = [&](const std::string& message) {
+  auto fail = [&](const std::string& message)
+  {
     std::fprintf(stderr, "%s: error: %s\n", Program, message.c_str());
     return 1;
   };
@@ -138,8 +140,8 @@ int Run(const Options& o)
   }
   ppirender::TransferFunctionSpec spec;
   if (!o.TransferFunctionFile.empty()
-        ? !ppirender::ReadTransferFunction(o.TransferFunctionFile, spec, error)
-        : !ppirender::PresetTransferFunction(o.Preset.empty() ? "cool-warm" : o.Preset, spec, error))
+      ? !ppirender::ReadTransferFunction(o.TransferFunctionFile, spec, error)
+      : !ppirender::PresetTransferFunction(o.Preset.empty() ? "cool-warm" : o.Preset, spec, error))
   {
     return fail(error);
   }
@@ -149,9 +151,9 @@ int Run(const Options& o)
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   std::string tfSummary;
-  vtkSmartPointer<vtkVolumeProperty> property = ppirender::MakeVolumeProperty(spec, input.Range,
-    o.HasTFRange ? o.TFRange : nullptr, o.UnitDistance, diagonal > 0 ? diagonal / 20 : 1,
-    tfSummary, error);
+  vtkSmartPointer<vtkVolumeProperty> property =
+    ppirender::MakeVolumeProperty(spec, input.Range, o.HasTFRange ? o.TFRange : nullptr,
+      o.UnitDistance, diagonal > 0 ? diagonal / 20 : 1, tfSummary, error);
   if (!property)
   {
     return fail(error);
@@ -255,9 +257,7 @@ int Run(const Options& o)
     o.Input.File.c_str(), o.Input.SecondFile.empty() ? "" : " + ", o.Input.SecondFile.c_str(),
     input.Format.c_str(), static_cast<long long>(input.Grid->GetNumberOfPoints()),
     static_cast<long long>(input.Grid->GetNumberOfCells()),
-    input.Tetrahedralized
-      ? (" from " + std::to_string(input.InputCells) + " cells").c_str()
-      : "",
+    input.Tetrahedralized ? (" from " + std::to_string(input.InputCells) + " cells").c_str() : "",
     input.ArrayName.c_str(), input.CellData ? "cell" : "point", input.Range[0], input.Range[1]);
   say("transfer function: %s\n", tfSummary.c_str());
 

@@ -181,8 +181,8 @@ vtkSmartPointer<vtkDataObject> ReadWithModule(
 }
 
 template <typename Reader>
-vtkSmartPointer<vtkDataObject> ReadWith(const std::string& file, const char* what,
-  std::string& error)
+vtkSmartPointer<vtkDataObject> ReadWith(
+  const std::string& file, const char* what, std::string& error)
 {
   vtkNew<Reader> reader;
   reader->SetFileName(file.c_str());
@@ -191,8 +191,8 @@ vtkSmartPointer<vtkDataObject> ReadWith(const std::string& file, const char* wha
   const std::string vtkError = OutputWindow::Install()->TakeErrors();
   if (!vtkError.empty() || reader->GetErrorCode() || !output)
   {
-    error = std::string("cannot read ") + what + " " + file +
-      (vtkError.empty() ? "" : ": " + vtkError);
+    error =
+      std::string("cannot read ") + what + " " + file + (vtkError.empty() ? "" : ": " + vtkError);
     return nullptr;
   }
   return output;
@@ -289,7 +289,8 @@ bool SanitizeAVSUCD(const std::string& in, const std::string& out, std::string& 
     lines.push_back(line);
   }
   size_t at = 0;
-  auto bad = [&](const std::string& why) {
+  auto bad = [&](const std::string& why)
+  {
     error = "not a valid ASCII AVS UCD file: " + in + " (line " + std::to_string(at + 1) + ": " +
       why + ")";
     return false;

@@ -16,10 +16,10 @@ namespace ppirender
 struct InputOptions
 {
   std::string File;
-  std::string SecondFile;  ///< PLOT3D q file
-  std::string Array;       ///< "" = the active scalars (point, then cell), else the first array
-  std::string Association; ///< "", "point" or "cell"
-  std::string Component;   ///< "" or "magnitude" (default for vectors), or a component index
+  std::string SecondFile;   ///< PLOT3D q file
+  std::string Array;        ///< "" = the active scalars (point, then cell), else the first array
+  std::string Association;  ///< "", "point" or "cell"
+  std::string Component;    ///< "" or "magnitude" (default for vectors), or a component index
   int Plot3DFunction = 100; ///< PLOT3D scalar function (100: density)
   int TimeStep = 0;         ///< Exodus time step
 };
@@ -31,7 +31,7 @@ struct Input
   std::string ArrayName;
   bool CellData = false;
   double Range[2] = { 0, 1 };
-  vtkIdType InputCells = 0;   ///< cells before tetrahedralization
+  vtkIdType InputCells = 0; ///< cells before tetrahedralization
   bool Tetrahedralized = false;
 };
 

@@ -3,8 +3,8 @@
 
 #include "ppiRenderTransferFunction.h"
 
-#include "vtkPartialPreIntegrationMapper.h"
 #include "vtkPartialPreIntegrationHeadlessWindow.h"
+#include "vtkPartialPreIntegrationMapper.h"
 #include "vtkVersion.h"
 
 #include <vtksys/SystemTools.hxx>
@@ -24,7 +24,6 @@ const char* const Program = "ppi-render";
 
 namespace
 {
-
 
 double Number(const std::string& flag, const std::string& v)
 {
@@ -84,7 +83,8 @@ const std::vector<MapperOption>& MapperOptions()
     { "--mode", "partial|exact|average",
       "segment integration: partial pre-integration with the Psi table (default), with Psi "
       "in closed form (exact), or the average (Shirley-Tuchman)",
-      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v)
+      {
         if (v == "partial")
         {
           m->SetIntegrationModeToPartialPreIntegration();
@@ -103,7 +103,8 @@ const std::vector<MapperOption>& MapperOptions()
         }
       } },
     { "--split", "on|off", "split segments at transfer-function nodes (default on)",
-      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v)
+      {
         if (v != "on" && v != "off")
         {
           throw UsageError{ flag + " must be on or off, not '" + v + "'" };
@@ -112,7 +113,8 @@ const std::vector<MapperOption>& MapperOptions()
       } },
     { "--attenuation", "linear|logarithmic",
       "opacity to attenuation: opacity/unit distance (default) or -ln(1-opacity)/unit distance",
-      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v)
+      {
         if (v == "linear")
         {
           m->SetAttenuationConventionToLinear();
@@ -127,7 +129,8 @@ const std::vector<MapperOption>& MapperOptions()
         }
       } },
     { "--order", "topological|power|centroid", "visibility order (default topological)",
-      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v)
+      {
         if (v == "topological")
         {
           m->SetDepthSortModeToTopological();
@@ -146,13 +149,11 @@ const std::vector<MapperOption>& MapperOptions()
         }
       } },
     { "--psi-table", "N", "Psi table size N x N, 2..4096 (default 512)",
-      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
-        m->SetPsiTableSize(Integer(flag, v, 2, 4096));
-      } },
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v)
+      { m->SetPsiTableSize(Integer(flag, v, 2, 4096)); } },
     { "--tf-samples", "N", "transfer-function texture samples, 1024..65536 (default 4096)",
-      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v) {
-        m->SetTransferFunctionSize(Integer(flag, v, 1024, 65536));
-      } },
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v)
+      { m->SetTransferFunctionSize(Integer(flag, v, 1024, 65536)); } },
   };
   return options;
 }
@@ -181,20 +182,19 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
           "float32) with a .json header beside it",
           [](Options& o, const std::string&, const std::string& v) { o.FloatOutput = v; } },
         { "--size", "WxH", "image size, e.g. 800x600 or 512 (default 512x512)",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             const size_t x = v.find('x');
             o.Width = Integer(f, v.substr(0, x), 1, 16384);
             o.Height = x == std::string::npos ? o.Width : Integer(f, v.substr(x + 1), 1, 16384);
           } },
         { "--background", "R,G,B", "background colour in [0, 1] (default 0,0,0)",
-          [](Options& o, const std::string& f, const std::string& v) {
-            Numbers(f, v, 3, o.Background);
-          } },
+          [](Options& o, const std::string& f, const std::string& v)
+          { Numbers(f, v, 3, o.Background); } },
         { "--frames", "N",
           "frames timed after the first (default 5; 0: the first only); the median is printed",
-          [](Options& o, const std::string& f, const std::string& v) {
-            o.Frames = Integer(f, v, 0, 100000);
-          } },
+          [](Options& o, const std::string& f, const std::string& v)
+          { o.Frames = Integer(f, v, 0, 100000); } },
         { "--quiet", nullptr, "print nothing but errors",
           [](Options& o, const std::string&, const std::string&) { o.Quiet = true; } },
       } },
@@ -203,7 +203,8 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
         { "--context", "auto|egl|osmesa|glx",
           "auto (default): EGL (GPU device first, then Mesa surfaceless), then OSMesa; egl, "
           "osmesa: only that; glx: an X window (needs DISPLAY). Default from $PPI_CONTEXT",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             if (v != "auto" && v != "egl" && v != "osmesa" && v != "glx")
             {
               throw UsageError{ f + " must be auto, egl, osmesa or glx, not '" + v + "'" };
@@ -218,35 +219,32 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
           "else the cell scalars)",
           [](Options& o, const std::string&, const std::string& v) { o.Input.Array = v; } },
         { "--association", "point|cell", "where to look for --array (default: point, then cell)",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             if (v != "point" && v != "cell")
             {
               throw UsageError{ f + " must be point or cell, not '" + v + "'" };
             }
             o.Input.Association = v;
           } },
-        { "--component", "K|magnitude",
-          "component of a multi-component array (default: magnitude)",
+        { "--component", "K|magnitude", "component of a multi-component array (default: magnitude)",
           [](Options& o, const std::string&, const std::string& v) { o.Input.Component = v; } },
         { "--plot3d-function", "N",
           "PLOT3D scalar function number (default 100: density; 110 pressure, 120 temperature, "
           "...)",
-          [](Options& o, const std::string& f, const std::string& v) {
-            o.Input.Plot3DFunction = Integer(f, v, 100, 999);
-          } },
+          [](Options& o, const std::string& f, const std::string& v)
+          { o.Input.Plot3DFunction = Integer(f, v, 100, 999); } },
         { "--time-step", "N", "Exodus II time step (default 0)",
-          [](Options& o, const std::string& f, const std::string& v) {
-            o.Input.TimeStep = Integer(f, v, 0, 1 << 30);
-          } },
+          [](Options& o, const std::string& f, const std::string& v)
+          { o.Input.TimeStep = Integer(f, v, 0, 1 << 30); } },
       } },
     { "Transfer function",
       {
         { "--tf", "FILE.json",
           "transfer function file: the format below, or a preset exported from ParaView's Color "
           "Map Editor",
-          [](Options& o, const std::string&, const std::string& v) {
-            o.TransferFunctionFile = v;
-          } },
+          [](Options& o, const std::string&, const std::string& v)
+          { o.TransferFunctionFile = v; } },
         { "--preset", "NAME",
           "a named transfer function: ppi-render's (below; default cool-warm) or any of "
           "ParaView's (--list-presets), e.g. \"Cool to Warm\"",
@@ -254,7 +252,8 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
         { "--tf-range", "LO,HI",
           "data range a preset or normalized JSON function spans (default: the array's range); "
           "a ParaView file is rescaled onto it as ParaView's ApplyPreset does",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             Numbers(f, v, 2, o.TFRange);
             if (!(o.TFRange[0] < o.TFRange[1]))
             {
@@ -265,7 +264,8 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
         { "--unit-distance", "D",
           "ScalarOpacityUnitDistance: tau = opacity / D (default: the JSON's, else the bounds' "
           "diagonal / 20)",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             o.UnitDistance = Number(f, v);
             if (!(o.UnitDistance > 0))
             {
@@ -276,22 +276,26 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
     { "Camera (default: the whole data set framed, looking down -z, y up)",
       {
         { "--position", "X,Y,Z", "camera position",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             Numbers(f, v, 3, o.Position);
             o.HasPosition = true;
           } },
         { "--focal-point", "X,Y,Z", "focal point (default: the centre of the bounds)",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             Numbers(f, v, 3, o.FocalPoint);
             o.HasFocalPoint = true;
           } },
         { "--view-up", "X,Y,Z", "view-up vector (default 0,1,0)",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             Numbers(f, v, 3, o.ViewUp);
             o.HasViewUp = true;
           } },
         { "--view-angle", "DEG", "perspective view angle (default 30)",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             o.ViewAngle = Number(f, v);
             if (!(o.ViewAngle > 0 && o.ViewAngle < 180))
             {
@@ -301,7 +305,8 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
         { "--parallel", nullptr, "parallel projection",
           [](Options& o, const std::string&, const std::string&) { o.Parallel = true; } },
         { "--parallel-scale", "S", "half the view height in world units (with --parallel)",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             o.ParallelScale = Number(f, v);
             if (!(o.ParallelScale > 0))
             {
@@ -309,15 +314,14 @@ const std::vector<std::pair<const char*, std::vector<Option>>>& OptionGroups()
             }
           } },
         { "--azimuth", "DEG", "then rotate about the view-up vector",
-          [](Options& o, const std::string& f, const std::string& v) {
-            o.Azimuth = Number(f, v);
-          } },
+          [](Options& o, const std::string& f, const std::string& v)
+          { o.Azimuth = Number(f, v); } },
         { "--elevation", "DEG", "then rotate about the right vector",
-          [](Options& o, const std::string& f, const std::string& v) {
-            o.Elevation = Number(f, v);
-          } },
+          [](Options& o, const std::string& f, const std::string& v)
+          { o.Elevation = Number(f, v); } },
         { "--zoom", "F", "then zoom by F (> 1: closer)",
-          [](Options& o, const std::string& f, const std::string& v) {
+          [](Options& o, const std::string& f, const std::string& v)
+          {
             o.Zoom = Number(f, v);
             if (!(o.Zoom > 0))
             {
@@ -344,11 +348,12 @@ void PrintHelp()
     "(vtkDataSetTriangleFilter).\n",
     Program);
   // "  --flag ARG" in 30 columns, the help wrapped at 96.
-  auto row = [](const char* flag, const char* argument, const char* help) {
+  auto row = [](const char* flag, const char* argument, const char* help)
+  {
     const std::string left =
       std::string("  ") + flag + (argument ? std::string(" ") + argument : "");
-    std::string out = left.size() >= 30 ? left + "\n" + std::string(30, ' ') : left +
-        std::string(30 - left.size(), ' ');
+    std::string out = left.size() >= 30 ? left + "\n" + std::string(30, ' ')
+                                        : left + std::string(30 - left.size(), ' ');
     std::istringstream words(help);
     std::string word;
     size_t column = 30;
@@ -458,7 +463,8 @@ Options Parse(int argc, char* argv[], bool& help)
       arg = arg.substr(0, eq);
       hasInlineValue = true;
     }
-    auto takeValue = [&](const char* metavar) {
+    auto takeValue = [&](const char* metavar)
+    {
       if (hasInlineValue)
       {
         return;
@@ -518,16 +524,16 @@ Options Parse(int argc, char* argv[], bool& help)
   {
     throw UsageError{ "no output image (-o OUT.png)" };
   }
-  std::string ext = vtksys::SystemTools::LowerCase(
-    vtksys::SystemTools::GetFilenameLastExtension(o.Output));
+  std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(o.Output));
   if (ext != ".png")
   {
     throw UsageError{ "-o " + o.Output + ": the image must be a .png" };
   }
   if (!o.FloatOutput.empty())
   {
-    ext = vtksys::SystemTools::LowerCase(
-      vtksys::SystemTools::GetFilenameLastExtension(o.FloatOutput));
+    ext =
+      vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(o.FloatOutput));
     if (ext != ".npy" && ext != ".raw")
     {
       throw UsageError{ "--float " + o.FloatOutput + ": must end in .npy or .raw" };

@@ -41,11 +41,10 @@ const std::vector<Preset>& Presets()
         { 1, { 0.993, 0.906, 0.144 } } },
       { { 0, { 0.0 } }, { 1, { 0.8 } } }, "rgb" },
     { "hot", "black-red-yellow-white, opacity 0 -> 1",
-      { { 0, { 0, 0, 0 } }, { 0.4, { 0.9, 0, 0 } }, { 0.8, { 1, 0.9, 0 } },
-        { 1, { 1, 1, 1 } } },
+      { { 0, { 0, 0, 0 } }, { 0.4, { 0.9, 0, 0 } }, { 0.8, { 1, 0.9, 0 } }, { 1, { 1, 1, 1 } } },
       { { 0, { 0.0 } }, { 1, { 1.0 } } }, "rgb" },
-    { "grayscale", "black to white, opacity 0 -> 1",
-      { { 0, { 0, 0, 0 } }, { 1, { 1, 1, 1 } } }, { { 0, { 0.0 } }, { 1, { 1.0 } } }, "rgb" },
+    { "grayscale", "black to white, opacity 0 -> 1", { { 0, { 0, 0, 0 } }, { 1, { 1, 1, 1 } } },
+      { { 0, { 0.0 } }, { 1, { 1.0 } } }, "rgb" },
   };
   return presets;
 }
@@ -122,7 +121,8 @@ bool ParseJson(std::istream& in, const std::string& what, Json::Value& root, std
 // without ParaView).
 const Json::Value& ParaViewPresets()
 {
-  static const Json::Value presets = [] {
+  static const Json::Value presets = []
+  {
     Json::Value root(Json::arrayValue);
 #ifdef PPI_PARAVIEW_PRESETS
     std::istringstream in(reinterpret_cast<const char*>(ppiParaViewPresets));
@@ -203,9 +203,8 @@ bool ReadFlatNodes(const Json::Value& list, const char* key, bool colour,
     nodes.push_back(n);
   }
   std::stable_sort(nodes.begin(), nodes.end(),
-    [](const TransferFunctionSpec::Node& a, const TransferFunctionSpec::Node& b) {
-      return a.X < b.X;
-    });
+    [](const TransferFunctionSpec::Node& a, const TransferFunctionSpec::Node& b)
+    { return a.X < b.X; });
   return true;
 }
 
@@ -269,9 +268,8 @@ bool ReadParaViewPreset(const Json::Value& preset, TransferFunctionSpec& spec, s
     spaceName = spec.ColorSpace == sp[1] ? sp[0] : spaceName;
   }
   std::ostringstream source;
-  source << "ParaView preset '" << name << "' (" << spaceName
-         << (spec.HSVWrap ? ", HSVWrap" : "") << (spec.LogScale ? ", log scale" : "") << ", "
-         << spec.Color.size() << " colour nodes, "
+  source << "ParaView preset '" << name << "' (" << spaceName << (spec.HSVWrap ? ", HSVWrap" : "")
+         << (spec.LogScale ? ", log scale" : "") << ", " << spec.Color.size() << " colour nodes, "
          << (spec.Opacity.empty() ? std::string("ParaView's default opacity ramp")
                                   : std::to_string(spec.Opacity.size()) + " opacity nodes")
          << ")";
@@ -332,8 +330,8 @@ std::vector<std::string> ParaViewPresetNames()
   std::vector<std::string> names;
   for (const Json::Value& p : ParaViewPresets())
   {
-    names.push_back(p.get("Name", "").asString() +
-      (p.isMember("IndexedColors") ? " (categorical)" : ""));
+    names.push_back(
+      p.get("Name", "").asString() + (p.isMember("IndexedColors") ? " (categorical)" : ""));
   }
   return names;
 }
@@ -398,7 +396,8 @@ bool PresetTransferFunction(const std::string& name, TransferFunctionSpec& spec,
     for (const Json::Value& p : presets)
     {
       const std::string other = p.get("Name", "").asString();
-      if (similar.size() < 4 && !name.empty() && Lower(other).find(Lower(name)) != std::string::npos)
+      if (similar.size() < 4 && !name.empty() &&
+        Lower(other).find(Lower(name)) != std::string::npos)
       {
         similar.push_back(other);
       }
@@ -431,14 +430,15 @@ bool ReadTransferFunction(const std::string& file, TransferFunctionSpec& spec, s
   {
     return false;
   }
-  auto fail = [&](const std::string& why) {
+  auto fail = [&](const std::string& why)
+  {
     error = "bad transfer function " + file + ": " + why;
     return false;
   };
   // ParaView's format: a list of presets (what the Color Map Editor exports:
   // one), or one preset object
-  if (root.isArray() || (root.isObject() && (root.isMember("RGBPoints") ||
-                           root.isMember("IndexedColors"))))
+  if (root.isArray() ||
+    (root.isObject() && (root.isMember("RGBPoints") || root.isMember("IndexedColors"))))
   {
     if (root.isArray() && root.size() != 1)
     {
@@ -534,7 +534,6 @@ bool ReadTransferFunction(const std::string& file, TransferFunctionSpec& spec, s
   }
   return true;
 }
-
 
 vtkSmartPointer<vtkVolumeProperty> MakeVolumeProperty(const TransferFunctionSpec& spec,
   const double dataRange[2], const double* tfRange, double unitDistance,

@@ -55,7 +55,7 @@ struct TransferFunctionSpec
   bool Normalized = true;    ///< own format: x in [0, 1] over the range
   bool HasRange = false;
   double Range[2] = { 0, 1 };
-  double UnitDistance = 0;       ///< <= 0: not given
+  double UnitDistance = 0;        ///< <= 0: not given
   std::string ColorSpace = "rgb"; ///< rgb | lab | hsv | diverging | ciede2000 | step
   /// ParaView's semantics: absolute nodes, rescaled (each function from its
   /// own range) onto the target range when there is one; see Rescale.
@@ -76,7 +76,8 @@ std::vector<std::string> PresetNames();
 std::vector<std::string> ParaViewPresetNames();
 /// A preset by name: ppi-render's own, else ParaView's (exact name, else the
 /// only one equal to it ignoring case).
-bool PresetTransferFunction(const std::string& name, TransferFunctionSpec& spec, std::string& error);
+bool PresetTransferFunction(
+  const std::string& name, TransferFunctionSpec& spec, std::string& error);
 bool ReadTransferFunction(const std::string& file, TransferFunctionSpec& spec, std::string& error);
 
 /**

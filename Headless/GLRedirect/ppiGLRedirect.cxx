@@ -146,7 +146,7 @@ ppiGLProc GetProcAddress(const char* name, Entry& real, const char* realName)
   X(void, glGetIntegerv, (GLenum a, GLint * b), (a, b))                                            \
   X(void, glGetPointerv, (GLenum a, GLvoid * *b), (a, b))                                          \
   X(const GLubyte*, glGetString, (GLenum a), (a))                                                  \
-  X(void, glGetTexImage, (GLenum a, GLint b, GLenum c, GLenum d, GLvoid* e), (a, b, c, d, e))      \
+  X(void, glGetTexImage, (GLenum a, GLint b, GLenum c, GLenum d, GLvoid * e), (a, b, c, d, e))     \
   X(void, glGetTexLevelParameteriv, (GLenum a, GLint b, GLenum c, GLint * d), (a, b, c, d))        \
   X(void, glGetTexParameterfv, (GLenum a, GLenum b, GLfloat * c), (a, b, c))                       \
   X(void, glGetTexParameteriv, (GLenum a, GLenum b, GLint * c), (a, b, c))                         \
@@ -161,8 +161,7 @@ ppiGLProc GetProcAddress(const char* name, Entry& real, const char* realName)
   X(void, glPolygonMode, (GLenum a, GLenum b), (a, b))                                             \
   X(void, glPolygonOffset, (GLfloat a, GLfloat b), (a, b))                                         \
   X(void, glReadBuffer, (GLenum a), (a))                                                           \
-  X(void, glReadPixels,                                                                            \
-    (GLint a, GLint b, GLsizei c, GLsizei d, GLenum e, GLenum f, GLvoid* g),                       \
+  X(void, glReadPixels, (GLint a, GLint b, GLsizei c, GLsizei d, GLenum e, GLenum f, GLvoid * g),  \
     (a, b, c, d, e, f, g))                                                                         \
   X(void, glScissor, (GLint a, GLint b, GLsizei c, GLsizei d), (a, b, c, d))                       \
   X(void, glStencilFunc, (GLenum a, GLint b, GLuint c), (a, b, c))                                 \
@@ -190,7 +189,7 @@ ppiGLProc GetProcAddress(const char* name, Entry& real, const char* realName)
 
 // A missing function (no loader entry, no next library) returns a
 // value-initialised result instead of jumping to null.
-#define PPI_GL_FORWARD(ret, name, params, args)                                                   \
+#define PPI_GL_FORWARD(ret, name, params, args)                                                    \
   extern "C" PPI_EXPORT ret GLAPIENTRY name params                                                 \
   {                                                                                                \
     static Entry entry;                                                                            \
@@ -240,8 +239,7 @@ extern "C"
   PPI_EXPORT int ppiGLRedirectIsActive(void)
   {
     return dlsym(RTLD_DEFAULT, "glEnable") == reinterpret_cast<void*>(&glEnable) &&
-      dlsym(RTLD_DEFAULT, "glXGetProcAddressARB") ==
-        reinterpret_cast<void*>(&glXGetProcAddressARB);
+      dlsym(RTLD_DEFAULT, "glXGetProcAddressARB") == reinterpret_cast<void*>(&glXGetProcAddressARB);
   }
 
   PPI_EXPORT int ppiGLRedirectNumberOfFunctions(void)

@@ -106,8 +106,8 @@ public:
   void Execute(vtkObject*, unsigned long, void* data) override
   {
     auto* info = static_cast<vtkSMProxyManager::RegisteredProxyInformation*>(data);
-    if (info && info->Type == vtkSMProxyManager::RegisteredProxyInformation::PROXY &&
-      info->Proxy && info->GroupName && std::strcmp(info->GroupName, "representations") == 0)
+    if (info && info->Type == vtkSMProxyManager::RegisteredProxyInformation::PROXY && info->Proxy &&
+      info->GroupName && std::strcmp(info->GroupName, "representations") == 0)
     {
       WatchProxy(info->Proxy);
     }
@@ -192,7 +192,8 @@ bool vtkPartialPreIntegrationAutoColoring::ColorByFirstArray(vtkSMProxy* proxy)
       break;
     }
   }
-  if (!representation->SetScalarColoring(arrays->GetString(index), arrays->GetFieldAssociation(index)))
+  if (!representation->SetScalarColoring(
+        arrays->GetString(index), arrays->GetFieldAssociation(index)))
   {
     return false;
   }

@@ -23,37 +23,35 @@ vtkStandardNewMacro(vtkPartialPreIntegrationRepresentation);
 // One line per mapper setting: forwards Set<name>/Get<name> to the mapper and
 // reports a value the mapper clamped or refused. A changed setting may need
 // other shaders: the mapper tries to build them again.
-#define vtkPPIForwardSettingMacro(name, type)                                                    \
-  void vtkPartialPreIntegrationRepresentation::Set##name(type value)                           \
-  {                                                                                            \
-    if (this->Mapper->Get##name() == value)                                                    \
-    {                                                                                          \
-      return;                                                                                  \
-    }                                                                                          \
-    this->Mapper->Set##name(value);                                                            \
-    this->ShadersFailed = false;                                                               \
-    if (this->Mapper->Get##name() != value)                                                    \
-    {                                                                                          \
-      vtkErrorMacro(<< #name " = " << value << " is not accepted by "                          \
-                    << this->Mapper->GetClassName() << "; it uses "                            \
-                    << this->Mapper->Get##name());                                             \
-    }                                                                                          \
-  }                                                                                            \
-  type vtkPartialPreIntegrationRepresentation::Get##name() { return this->Mapper->Get##name(); }
+#define vtkPPIForwardSettingMacro(name, type)                                                      \
+  void vtkPartialPreIntegrationRepresentation::Set##name(type value)                               \
+  {                                                                                                \
+    if (this->Mapper->Get##name() == value)                                                        \
+    {                                                                                              \
+      return;                                                                                      \
+    }                                                                                              \
+    this->Mapper->Set##name(value);                                                                \
+    this->ShadersFailed = false;                                                                   \
+    if (this->Mapper->Get##name() != value)                                                        \
+    {                                                                                              \
+      vtkErrorMacro(<< #name " = " << value << " is not accepted by "                              \
+                    << this->Mapper->GetClassName() << "; it uses " << this->Mapper->Get##name()); \
+    }                                                                                              \
+  }                                                                                                \
+  type vtkPartialPreIntegrationRepresentation::Get##name()                                         \
+  {                                                                                                \
+    return this->Mapper->Get##name();                                                              \
+  }
 
-vtkPPIForwardSettingMacro(IntegrationMode, int)
-vtkPPIForwardSettingMacro(PsiTableSize, int)
-vtkPPIForwardSettingMacro(SplitAtTransferFunctionNodes, bool)
-vtkPPIForwardSettingMacro(AttenuationConvention, int)
-vtkPPIForwardSettingMacro(DepthSortMode, int)
-vtkPPIForwardSettingMacro(ImageSampleDistance, double)
-vtkPPIForwardSettingMacro(InteractiveImageSampleDistance, double)
-vtkPPIForwardSettingMacro(IsosurfacesInVolume, bool)
-vtkPPIForwardSettingMacro(IsosurfaceOpacity, double)
-vtkPPIForwardSettingMacro(BlendMode, int)
+vtkPPIForwardSettingMacro(IntegrationMode, int) vtkPPIForwardSettingMacro(PsiTableSize, int)
+  vtkPPIForwardSettingMacro(SplitAtTransferFunctionNodes, bool) vtkPPIForwardSettingMacro(
+    AttenuationConvention, int) vtkPPIForwardSettingMacro(DepthSortMode, int)
+    vtkPPIForwardSettingMacro(ImageSampleDistance, double) vtkPPIForwardSettingMacro(
+      InteractiveImageSampleDistance, double) vtkPPIForwardSettingMacro(IsosurfacesInVolume, bool)
+      vtkPPIForwardSettingMacro(IsosurfaceOpacity, double) vtkPPIForwardSettingMacro(BlendMode, int)
 
-//------------------------------------------------------------------------------
-void vtkPartialPreIntegrationRepresentation::SetIsosurfaceValue(int i, double value)
+  //------------------------------------------------------------------------------
+  void vtkPartialPreIntegrationRepresentation::SetIsosurfaceValue(int i, double value)
 {
   this->Property->GetIsoSurfaceValues()->SetValue(i, value);
 }

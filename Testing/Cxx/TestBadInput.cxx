@@ -196,7 +196,8 @@ void NonFiniteScalars()
   messages = 0;
   const double e = RenderAndCompare(rig, g, Property(), finite, glOk);
   Expect(finite && glOk && e <= tol && messages == 1,
-    "NaN and +-Inf scalars: a warning, their cells skipped, finite image, error " + std::to_string(e));
+    "NaN and +-Inf scalars: a warning, their cells skipped, finite image, error " +
+      std::to_string(e));
 }
 
 void DegenerateCells()
@@ -370,7 +371,8 @@ void IsosurfaceOutOfRange()
   auto p = Property();
   RenderAndCompare(rig, g, p, finite, glOk);
   const std::vector<float> without = LastImage(rig);
-  const double values[] = { -0.5, 1.5, HUGE_VAL, -HUGE_VAL, 1.0 }; // 1.0: the maximum, crossed nowhere
+  const double values[] = { -0.5, 1.5, HUGE_VAL, -HUGE_VAL,
+    1.0 }; // 1.0: the maximum, crossed nowhere
   for (int k = 0; k < 5; ++k)
   {
     p->GetIsoSurfaceValues()->SetValue(k, values[k]);

@@ -29,7 +29,8 @@ vtkSmartPointer<vtkImageData> Render(vtkAbstractVolumeMapper* mapper)
 int TestBaselineRejectsWrongImages(int argc, char* argv[])
 {
   std::string baseline = ppitest::Argument(argc, argv, "-V");
-  baseline = baseline.substr(0, baseline.find_last_of('/') + 1) + "TestPartialPreIntegrationImage.png";
+  baseline =
+    baseline.substr(0, baseline.find_last_of('/') + 1) + "TestPartialPreIntegrationImage.png";
   const std::string temp = ppitest::Argument(argc, argv, "-T");
 
   vtkNew<vtkPartialPreIntegrationMapper> ours;

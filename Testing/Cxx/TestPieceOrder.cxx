@@ -7,9 +7,9 @@
 // without split are one piece, their first interval. And ppi::KeyNodes, the
 // nodes cells are split at: within tolerance of the full function at every
 // node, kinks and infinite attenuations kept, straight runs merged.
-#include "ppiTransferFunction.h"
 #include "ppiSort.h"
 #include "ppiTetra.h"
+#include "ppiTransferFunction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -61,8 +61,8 @@ int main()
     std::vector<float> points, planes(g, g + 16);
     for (auto& corner : q)
     {
-      points.insert(points.end(), { float(corner[0]), float(corner[1]), float(corner[2]),
-                                    float(5.0 + 5.0 * u(rng)) });
+      points.insert(points.end(),
+        { float(corner[0]), float(corner[1]), float(corner[2]), float(5.0 + 5.0 * u(rng)) });
     }
     const uint32_t tets[4] = { 0, 1, 2, 3 };
     std::vector<float> nodes;
@@ -90,10 +90,13 @@ int main()
     {
       inside = inside || (x > lo && x < hi);
     }
-    Check(cut == inside && anyCut == cut, "a cell is cut exactly where a node lies inside its range", trial);
-    Check(cellNodes[0] == Interval(nodes, lo), "the first interval holds the smallest corner", trial);
-    Check(!cut || (nodes[cellNodes[0]] > lo && nodes[cellNodes[1] - 1] < hi &&
-                    (cellNodes[1] == nodes.size() || nodes[cellNodes[1]] >= hi)),
+    Check(cut == inside && anyCut == cut,
+      "a cell is cut exactly where a node lies inside its range", trial);
+    Check(
+      cellNodes[0] == Interval(nodes, lo), "the first interval holds the smallest corner", trial);
+    Check(!cut ||
+        (nodes[cellNodes[0]] > lo && nodes[cellNodes[1] - 1] < hi &&
+          (cellNodes[1] == nodes.size() || nodes[cellNodes[1]] >= hi)),
       "the nodes inside are [first, last)", trial);
     std::vector<uint32_t> cellDataNodes;
     Check(!ppi::CellNodes(tets, 1, true, brackets, points.data() + 3, 4, cellDataNodes) &&
@@ -214,8 +217,9 @@ int main()
     {
       const double t = double(i) / (n - 1);
       tf.Nodes.push_back(37.0 + 240.0 * t);
-      tf.Values.push_back({ 0.2 + 0.7 * bend * t * t, 0.1 + 0.8 * t, 0.3 + 0.3 * bend * std::cos(3 * t),
-        (trial % 5 == 1 && i == n / 2) ? HUGE_VAL : 5.0 * (1.0 + bend * std::sin(2 * t)) });
+      tf.Values.push_back(
+        { 0.2 + 0.7 * bend * t * t, 0.1 + 0.8 * t, 0.3 + 0.3 * bend * std::cos(3 * t),
+          (trial % 5 == 1 && i == n / 2) ? HUGE_VAL : 5.0 * (1.0 + bend * std::sin(2 * t)) });
     }
     const int kink = trial % 3 == 0 && n > 4 ? n / 3 : -1;
     if (kink >= 0)
@@ -232,7 +236,8 @@ int main()
       "a bend of 0.01 is kept", trial);
     if (bend == 0.0 && trial % 5 != 1)
     {
-      Check(kept.size() <= size_t(2 + (n - 1) / 64) + (kink >= 0 ? 3 : 0), // a bump: its neighbours too
+      Check(
+        kept.size() <= size_t(2 + (n - 1) / 64) + (kink >= 0 ? 3 : 0), // a bump: its neighbours too
         "straight runs are merged (at most 64 intervals at a time)", trial);
     }
     ppi::TransferFunction reduced;
@@ -250,12 +255,13 @@ int main()
       {
         ok = ok && std::fabs(full[c] - approx[c]) <= colourTolerance * (1 + 1e-12);
       }
-      ok = ok && (std::isinf(full[3]) ? std::isinf(approx[3])
-                                        : std::fabs(full[3] - approx[3]) <= tauTolerance * 10.0 + 1e-12);
+      ok = ok &&
+        (std::isinf(full[3]) ? std::isinf(approx[3])
+                             : std::fabs(full[3] - approx[3]) <= tauTolerance * 10.0 + 1e-12);
       Check(ok, "the reduced function is within tolerance at every node", trial);
     }
   }
-  std::printf("key nodes: %zu of %zu kept over 200 functions; %d failures in all\n", after, before,
-    failures);
+  std::printf(
+    "key nodes: %zu of %zu kept over 200 functions; %d failures in all\n", after, before, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -3,9 +3,9 @@
 #include "ppiPsi.h"
 
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -79,7 +79,8 @@ int main(int argc, char* argv[])
     // bounds of NOTES section 1: zeta <= Psi <= min(1, 2/a, sqrt(pi/(2b)))
     Check(got >= z * (1 - 1e-14) && got <= 1 + 1e-15, "PsiBounds", got, psi, a, b);
   }
-  std::printf("Psi: %zu vectors, worst relative error %.3g (bound 1e-12)\n", psiRows.size(), worstPsi);
+  std::printf(
+    "Psi: %zu vectors, worst relative error %.3g (bound 1e-12)\n", psiRows.size(), worstPsi);
 
   // 2. Segment colour and alpha against direct quadrature.
   double worstColor = 0, worstAlpha = 0;
@@ -89,15 +90,18 @@ int main(int argc, char* argv[])
     const double ec = std::abs(s.Color - r[5]), ea = std::abs(s.Alpha - r[6]);
     worstColor = std::max(worstColor, ec);
     worstAlpha = std::max(worstAlpha, ea);
-    Check(ec <= 1e-15 + 1e-13 * std::abs(r[5]), "SegmentColor", s.Color, r[5], r[0] * r[2], r[1] * r[2]);
-    Check(ea <= 1e-15 + 1e-13 * std::abs(r[6]), "SegmentAlpha", s.Alpha, r[6], r[0] * r[2], r[1] * r[2]);
+    Check(ec <= 1e-15 + 1e-13 * std::abs(r[5]), "SegmentColor", s.Color, r[5], r[0] * r[2],
+      r[1] * r[2]);
+    Check(ea <= 1e-15 + 1e-13 * std::abs(r[6]), "SegmentAlpha", s.Alpha, r[6], r[0] * r[2],
+      r[1] * r[2]);
     // thin segments: relative accuracy through the series complements
     if (r[5] > 0 && r[2] <= 1e-6)
     {
       Check(std::abs(s.Color - r[5]) <= 1e-12 * r[5], "ThinColorRel", s.Color, r[5], r[0], r[1]);
     }
   }
-  std::printf("Segments: %zu vectors, worst colour error %.3g, alpha error %.3g (bound 1e-15 abs)\n",
+  std::printf(
+    "Segments: %zu vectors, worst colour error %.3g, alpha error %.3g (bound 1e-15 abs)\n",
     segRows.size(), worstColor, worstAlpha);
 
   // 3. Table interpolation error: u index against the figures of NOTES section 4
@@ -106,7 +110,8 @@ int main(int argc, char* argv[])
   const double boundU[] = { 2.0e-3, 2.5e-4, 7.0e-5, 1.6e-5 };
   const double boundGamma[] = { 4.0e-2, 2.0e-2, 1.4e-2, 1.0e-2 };
   unsigned long long state = 12345;
-  auto uniform = [&state]() {
+  auto uniform = [&state]()
+  {
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
     return static_cast<double>(state >> 11) / 9007199254740992.0;
   };
@@ -128,8 +133,8 @@ int main(int argc, char* argv[])
       maxG = std::max(maxG, eg);
       sumU += eu * eu;
     }
-    std::printf("Table %4d: u max %.3g rms %.3g (bound %.2g); gamma max %.3g (bound %.2g)\n", n, maxU,
-      std::sqrt(sumU / samples), boundU[t], maxG, boundGamma[t]);
+    std::printf("Table %4d: u max %.3g rms %.3g (bound %.2g); gamma max %.3g (bound %.2g)\n", n,
+      maxU, std::sqrt(sumU / samples), boundU[t], maxG, boundGamma[t]);
     Check(maxU <= boundU[t], "TableU", maxU, boundU[t], n, 0);
     Check(maxG <= boundGamma[t], "TableGamma", maxG, boundGamma[t], n, 0);
     Check(maxU < maxG, "UBeatsGamma", maxU, maxG, n, 0);
@@ -159,18 +164,21 @@ int main(int argc, char* argv[])
       for (const double b : depths)
       {
         const double exact = ppi::Psi(a, b);
-        const double e4 = std::abs(ppi::PsiFromTable(t4, n, ppi::PsiIndex::FourthRoot, a, b) - exact);
+        const double e4 =
+          std::abs(ppi::PsiFromTable(t4, n, ppi::PsiIndex::FourthRoot, a, b) - exact);
         if (e4 > max4)
         {
           max4 = e4;
           wa = a;
           wb = b;
         }
-        max2 = std::max(max2, std::abs(ppi::PsiFromTable(t2, n, ppi::PsiIndex::Sqrt, a, b) - exact));
+        max2 =
+          std::max(max2, std::abs(ppi::PsiFromTable(t2, n, ppi::PsiIndex::Sqrt, a, b) - exact));
       }
     }
-    std::printf("Table %4d, whole domain [0, inf]: fourth root max %.3g (at %.3g, %.3g; bound %.2g), "
-                "square root %.3g\n",
+    std::printf(
+      "Table %4d, whole domain [0, inf]: fourth root max %.3g (at %.3g, %.3g; bound %.2g), "
+      "square root %.3g\n",
       n, max4, wa, wb, domainBound[t], max2);
     Check(max4 <= domainBound[t], "TableWholeDomain", max4, domainBound[t], n, 0);
     Check(max4 < max2, "FourthRootBeatsSqrt", max4, max2, n, 0);

@@ -36,7 +36,8 @@ int Locate(const std::vector<double>& pts, const std::vector<int64_t>& tets, con
       r[i] = x[i] - p[0][i];
     }
     const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+      m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
     double l[3];
     for (int k = 0; k < 3; ++k)
     {
@@ -70,8 +71,8 @@ int main()
 {
   // a cube split into 5 tetrahedra, point scalars, transfer function with an
   // opacity peak and colour nodes inside the cells
-  const std::vector<double> pts = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1,
-    1 };
+  const std::vector<double> pts = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1,
+    0, 1, 1 };
   const std::vector<int64_t> tets = { 0, 1, 3, 4, 1, 2, 3, 6, 1, 4, 5, 6, 3, 4, 6, 7, 1, 3, 4, 6 };
   const std::vector<double> scalars = { 0.0, 0.3, 0.9, 0.5, 0.7, 1.0, 0.2, 0.6 };
   ppi::TransferFunction tf;
@@ -122,7 +123,8 @@ int main()
         double opticalDepth = 0, color[3] = { 0, 0, 0 };
         double layers = 1; // transmittance of the surface layers crossed so far
         // tf (and the scalar, and its cell's gradient) at height z
-        auto sample = [&](double z, double out[4], double* scalar, double gradient[3]) {
+        auto sample = [&](double z, double out[4], double* scalar, double gradient[3])
+        {
           const double p[3] = { x, y, z };
           double b[4];
           const int t = Locate(pts, tets, p, b);

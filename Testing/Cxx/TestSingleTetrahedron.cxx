@@ -39,8 +39,8 @@ struct Case
 
 struct Errors
 {
-  double Max = 0;          // over pixels both cover
-  double EdgeMax = 0;      // over pixels only one covers (sub-pixel silhouette ties)
+  double Max = 0;     // over pixels both cover
+  double EdgeMax = 0; // over pixels only one covers (sub-pixel silhouette ties)
   int Covered = 0, Edge = 0;
   double MaxAlpha = 0;
 };

@@ -97,8 +97,8 @@ inline vtkSmartPointer<vtkRenderWindow> NewRenderWindow()
     vtkPartialPreIntegrationHeadlessWindow::NewRenderWindow(context && *context ? context : "glx"));
   if (!window)
   {
-    std::printf("no render window: %s\n",
-      vtkPartialPreIntegrationHeadlessWindow::GetLastErrorMessage());
+    std::printf(
+      "no render window: %s\n", vtkPartialPreIntegrationHeadlessWindow::GetLastErrorMessage());
     std::exit(1);
   }
   if (auto* headless = vtkPartialPreIntegrationHeadlessWindow::SafeDownCast(window))
@@ -213,8 +213,8 @@ inline double CompareImage(vtkImageData* image, const std::string& baseline,
 // Baseline test of a rendered window: -V baseline.png, -T temp dir.
 inline int RegressionTest(int argc, char* argv[], vtkRenderWindow* window, const std::string& name)
 {
-  const double error = CompareImage(Grab(window), Argument(argc, argv, "-V"),
-    Argument(argc, argv, "-T"), name);
+  const double error =
+    CompareImage(Grab(window), Argument(argc, argv, "-V"), Argument(argc, argv, "-T"), name);
   std::printf("%s: image error %g (threshold %g)\n", name.c_str(), error, ImageThreshold);
   return error >= 0 && error <= ImageThreshold ? 0 : 1;
 }
