@@ -534,7 +534,7 @@ def continuous_property(prop, data_range, colour_tolerance=5e-6, opacity_toleran
     ulo, uhi = to_u(lo), to_u(hi)
     for a, b in zip(breaks[:-1], breaks[1:]):
         ua, ub = to_u(a), to_u(b)
-        n = max(4, int(np.ceil(grid * (ub - ua) / (uhi - ulo))))
+        n = max(1, int(np.ceil(grid * (ub - ua) / (uhi - ulo))))
         xs = [a] + [from_u(ua + (ub - ua) * k / n) for k in range(1, n)] + [b]
         for p, q in zip(xs[:-1], xs[1:]):
             if q > p:
