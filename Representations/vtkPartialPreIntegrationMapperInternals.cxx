@@ -174,7 +174,8 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(Mapper* self, vtkOp
           << "#define PPI_MODE_EXACT " << Mapper::EXACT << "\n"
           << "#define PPI_MODE " << self->IntegrationMode << "\n"
           << "#define PPI_PIECE_CLIP " << ppi::PieceClip << "u\n"
-          << "#define PPI_PSI_SERIES_ORDER " << ppi::PsiSeriesOrder << "\n";
+          << "#define PPI_PSI_SERIES_ORDER " << ppi::PsiSeriesOrder << "\n"
+          << "#define PPI_COVERAGE_MARGIN " << CoverageMargin << "\n";
   if (frame.Perspective)
   {
     defines << "#define PPI_PERSPECTIVE\n";
@@ -305,6 +306,8 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     prog->SetUniformMatrix4x4("MCVCMatrix", m);
     ToGL(frame.VCDC, m);
     prog->SetUniformMatrix4x4("VCDCMatrix", m);
+    const float halfSize[2] = { 0.5f * width, 0.5f * height };
+    prog->SetUniform2f("viewportHalfSize", halfSize);
     prog->SetUniform3f("eyeVC", frame.EyeVC);
     const float nearf[4] = { static_cast<float>(frame.NearPlaneVC[0]),
       static_cast<float>(frame.NearPlaneVC[1]), static_cast<float>(frame.NearPlaneVC[2]),

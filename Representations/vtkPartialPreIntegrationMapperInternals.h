@@ -41,6 +41,11 @@ class vtkPartialPreIntegrationMapper::Internals
 public:
   using Mapper = vtkPartialPreIntegrationMapper;
 
+  /// Pixels by which each cell's footprint is moved out, so that the fragment
+  /// shader's exact test decides which rays meet the cell, not the rasteriser
+  /// (which snaps vertices to 1/256 pixel).
+  static constexpr double CoverageMargin = 1.0 / 64.0;
+
   /// What one frame draws: the camera, the image and the features it needs.
   struct Frame
   {

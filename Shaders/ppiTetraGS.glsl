@@ -3,8 +3,10 @@
 // Projects one piece of a tetrahedron (the whole cell, or the part of it
 // between two transfer-function nodes): fetches its corners, builds its
 // barycentric half-spaces in view coordinates and emits only the faces
-// through which view rays leave the cell. Each covered pixel thus gets
-// exactly one fragment per piece, and the fragment shader finds the segment.
+// through which view rays leave the cell, their outline moved out by a
+// fraction of a pixel. Each pixel there thus gets exactly one fragment per
+// piece, and the fragment shader finds the segment, or finds that the ray
+// misses the cell: that exact test, not the rasteriser, decides coverage.
 layout(points) in;
 layout(triangle_strip, max_vertices = 6) out;
 
@@ -19,18 +21,22 @@ uniform samplerBuffer nodeValues;    // rgb, tau at each node
 uniform int nodeCount;
 uniform mat4 MCVCMatrix; // model (re-centred) to view
 uniform mat4 VCDCMatrix; // view to clip
+uniform vec2 viewportHalfSize; // half this image's size: normalized device coordinates to pixels
 uniform vec3 eyeVC;      // perspective: the eye; parallel: the direction of view
 uniform vec4 nearPlaneVC; // inside where dot(xyz, x) + w >= 0
 
 // Along the ray x(sigma) = x + sigma d through a fragment's point x on an exit
-// face (perspective: d = x - eye, the eye at sigma = -1; parallel: d = the
-// direction of view), each quantity q below (the barycentric half-spaces, the
-// scalar, the near plane) is q(x) + sigma q'. q(x) is linear over the face and
-// interpolated from its exact values at the corners (the half-spaces: 0 or 1);
-// q' comes from the cell: perspective, q' = q(x) - q(eye) with q(eye) flat;
-// parallel, q' itself is flat. The exit is at sigma = 0 and the segment's
-// length is measured from there, so its precision scales with the cell, not
-// with the distance to the camera.
+// face's plane (perspective: d = x - eye, the eye at sigma = -1; parallel:
+// d = the direction of view), each quantity q below (the barycentric
+// half-spaces, the scalar, the near plane) is q(x) + sigma q'. q(x) is linear
+// over the face and interpolated from its exact values where the face's
+// corners are drawn (the half-spaces: 0 or 1 at the corners, the same
+// combinations of 0 and 1 where the coverage margin moves them, below; the
+// face's own exactly 0); q' comes from the cell: perspective,
+// q' = q(x) - q(eye) with q(eye) flat; parallel, q' itself is flat. Where the
+// ray leaves the cell through this face the exit is at sigma = 0 and the
+// segment's length is measured from there, so its precision scales with the
+// cell, not with the distance to the camera.
 out vec3 positionVC;
 out vec4 faceBary;          // beta_k(x), k = 0..3: the fragment's barycentric coordinates
 flat out vec4 cellBary;     // perspective: beta_k(eye); parallel: its rate along d
@@ -42,6 +48,26 @@ flat out vec4 interval;     // x_{j-1}, 1 / (x_j - x_{j-1}), clip bounds (cut ce
 flat out vec4 intervalValue0; // rgb, tau at x_{j-1}
 flat out vec4 intervalValue1; // rgb, tau at x_j
 flat out int intervalIndex;  // j
+
+// The coverage move of one corner h (see main): the coefficients c of
+// h' = h + sum_j c_j (h - j) over the other corners j. uses: the exit faces
+// using h; o: the corner across; toJ: the projected edges' lengths (pixels);
+// perAreaJ: margin / twice the projected area of the face opposite each j;
+// w, perWj: clip w of h and 1 / that of each j.
+vec3 coverageMove(int uses, int o, ivec3 j, vec3 toJ, vec3 perAreaJ, float w, vec3 perWj)
+{
+  // along h - j: margin / the distance of r1 from line (h, r2) and of r2
+  // from line (h, r1), r1 and r2 the two corners other than h and j
+  vec3 q1 = toJ.zxy * perAreaJ.yzx, q2 = toJ.yzx * perAreaJ.zxy;
+  bvec3 isO = equal(j, ivec3(o));
+  vec3 c = uses == 1 ? mix(mix(q2, q1, equal(j.yzx, ivec3(o))), vec3(0.0), isO)
+                     : (uses == 2 ? mix(vec3(0.0), max(q1, q2), isO) : vec3(0.0));
+  c = min(c, vec3(4.0));
+  // perspective moves the screen point by c_j w_j / w' (w' that of h'):
+  // the coefficients that move it by c
+  float drawnW = w / max(1.0 - dot(c, w * perWj - 1.0), 0.5);
+  return c * drawnW * perWj;
+}
 
 void main()
 {
@@ -56,9 +82,11 @@ void main()
   p[2] = texelFetch(pointTexture, int(ids.z));
   p[3] = texelFetch(pointTexture, int(ids.w));
   vec3 v[4];
+  vec4 clipPos[4];
   for (int k = 0; k < 4; ++k)
   {
     v[k] = (MCVCMatrix * vec4(p[k].xyz, 1.0)).xyz;
+    clipPos[k] = VCDCMatrix * vec4(v[k], 1.0);
   }
   mat3 edges = mat3(v[1] - v[0], v[2] - v[0], v[3] - v[0]);
   float det = determinant(edges);
@@ -139,6 +167,10 @@ void main()
   int count = int(exits.x) + int(exits.y) + int(exits.z) + int(exits.w);
   int strip[6];
   int n = 0;
+  // for each corner, the corner across the footprint: the odd one out
+  // (inside the footprint), or with two exit faces the other end of the
+  // footprint's diagonal through it
+  ivec4 across = ivec4(0);
   if (count == 4)
   {
     strip = int[6](0, 1, 2, 3, 0, 1);
@@ -156,6 +188,7 @@ void main()
       }
     }
     int a = (k + 1) % 4, b = (k + 2) % 4, c = (k + 3) % 4;
+    across = ivec4(k);
     if (count == 1)
     {
       strip = int[6](a, b, c, 0, 0, 0);
@@ -186,25 +219,102 @@ void main()
     }
     strip = int[6](k2, p, q, k1, 0, 0);
     n = 4;
+    for (int i = 0; i < 4; ++i)
+    {
+      across[i] = i == k1 ? k2 : i == k2 ? k1 : i == p ? q : p;
+    }
+  }
+  // Coverage. The rasteriser snaps vertices to a sub-pixel grid, so a pixel
+  // centre that close to the footprint's outline (the convex hull of the
+  // projected corners) may fall on either side of it, and where a face is
+  // nearly edge-on the chord of such a ray is long. So every outline edge
+  // moves out by PPI_COVERAGE_MARGIN pixels and the fragment shader's exact
+  // test decides. Each outline corner h moves along the cell's own lines, so
+  // every exit face keeps its plane (o: the corner across, u, v: the others,
+  // h's neighbours on the outline):
+  //   used by one exit face (h, u, v): h' = h + c_u (h - u) + c_v (h - v),
+  //   in the face's plane;
+  //   used by two (their common edge h-o): h' = h + c_o (h - o), on the
+  //   edge's line, in both faces' planes: one point for both.
+  // Every attribute is affine, so h' takes the same combination of the
+  // corners' values: its barycentrics are the weights themselves, and the
+  // exit face's stays exactly 0. Each coefficient is what moves the outline
+  // edge it pushes out by the margin (margin / the distance of the other
+  // corner from that edge's line), perspective included, at most 4: a face
+  // whose projection is narrower than a quarter of the margin gets 4 times
+  // its width. Corners inside the outline stay. Nothing moves where the eye
+  // is inside the cell (4 exit faces), a corner is behind the eye, or a face
+  // plane contains view rays (the eye in it, or parallel to the view): the
+  // rasteriser's tie rule gives those rays to exactly one of its two cells.
+  const mat4 I = mat4(1.0);
+  vec2 screen[4];
+  vec4 w = vec4(clipPos[0].w, clipPos[1].w, clipPos[2].w, clipPos[3].w);
+  vec4 perW = 1.0 / w;
+  bool expand = count < 4 && all(notEqual(baryCell, vec4(0.0))) && all(greaterThan(w, vec4(0.0)));
+  for (int k = 0; k < 4; ++k)
+  {
+    screen[k] = clipPos[k].xy * (perW[k] * viewportHalfSize); // pixels
+    expand = expand && all(lessThan(abs(screen[k]), vec2(1.0e7)));
+  }
+  // margin / twice each face's projected area (face m: opposite corner m),
+  // and each edge's projected length
+  vec2 e01 = screen[1] - screen[0], e02 = screen[2] - screen[0], e03 = screen[3] - screen[0];
+  vec2 e12 = screen[2] - screen[1], e13 = screen[3] - screen[1];
+  vec4 area = abs(vec4(e12.x * e13.y - e12.y * e13.x, e02.x * e03.y - e02.y * e03.x,
+    e01.x * e03.y - e01.y * e03.x, e01.x * e02.y - e01.y * e02.x));
+  vec4 perArea = PPI_COVERAGE_MARGIN / max(area, vec4(1.0e-30));
+  float l01 = length(e01), l02 = length(e02), l03 = length(e03), l12 = length(e12),
+        l13 = length(e13), l23 = length(screen[3] - screen[2]);
+  vec3 c0 = coverageMove(count - int(exits.x), across.x, ivec3(1, 2, 3), vec3(l01, l02, l03),
+    perArea.yzw, w.x, perW.yzw);
+  vec3 c1 = coverageMove(count - int(exits.y), across.y, ivec3(2, 3, 0), vec3(l12, l13, l01),
+    perArea.zwx, w.y, perW.zwx);
+  vec3 c2 = coverageMove(count - int(exits.z), across.z, ivec3(3, 0, 1), vec3(l23, l02, l12),
+    perArea.wxy, w.z, perW.wxy);
+  vec3 c3 = coverageMove(count - int(exits.w), across.w, ivec3(0, 1, 2), vec3(l03, l13, l23),
+    perArea.xyz, w.w, perW.xyz);
+  c0 = expand ? c0 : vec3(0.0);
+  c1 = expand ? c1 : vec3(0.0);
+  c2 = expand ? c2 : vec3(0.0);
+  c3 = expand ? c3 : vec3(0.0);
+  // column h: where corner h is drawn, as a combination of the corners
+  mat4 weights = mat4(1.0 + c0.x + c0.y + c0.z, -c0.x, -c0.y, -c0.z,
+    -c1.z, 1.0 + c1.x + c1.y + c1.z, -c1.x, -c1.y,
+    -c2.y, -c2.z, 1.0 + c2.x + c2.y + c2.z, -c2.x,
+    -c3.x, -c3.y, -c3.z, 1.0 + c3.x + c3.y + c3.z);
+  // each corner as drawn: its values plus the move, as differences from the
+  // corner (exactly the corner's where it does not move)
+  vec4 nearValue = vec4(dot(nearPlaneVC, vec4(v[0], 1.0)), dot(nearPlaneVC, vec4(v[1], 1.0)),
+    dot(nearPlaneVC, vec4(v[2], 1.0)), dot(nearPlaneVC, vec4(v[3], 1.0)));
+  vec3 drawnVC[4];
+  vec4 drawnClip[4];
+  vec2 drawnScalarNear[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    vec4 move = weights[k] - I[k];
+    drawnVC[k] = v[k] + mat4x3(v[0] - v[k], v[1] - v[k], v[2] - v[k], v[3] - v[k]) * move;
+    drawnClip[k] = clipPos[k] + mat4(clipPos[0] - clipPos[k], clipPos[1] - clipPos[k],
+      clipPos[2] - clipPos[k], clipPos[3] - clipPos[k]) * move;
+#ifdef PPI_CELL_SCALARS
+    drawnScalarNear[k] = vec2(cellScalar, nearValue[k] + dot(nearValue - nearValue[k], move));
+#else
+    drawnScalarNear[k] = vec2(corner[k] + dot(corner - corner[k], move),
+      nearValue[k] + dot(nearValue - nearValue[k], move));
+#endif
   }
   for (int i = 0; i < n; ++i)
   {
     int c = strip[i];
-    vec3 corner = v[c];
-    positionVC = corner;
-    faceBary = vec4(equal(ivec4(0, 1, 2, 3), ivec4(c)));
+    positionVC = drawnVC[c];
+    faceBary = weights[c];
     cellBary = baryCell;
-#ifdef PPI_CELL_SCALARS
-    faceScalarNear = vec2(cellScalar, dot(nearPlaneVC, vec4(corner, 1.0)));
-#else
-    faceScalarNear = vec2(p[c].w, dot(nearPlaneVC, vec4(corner, 1.0)));
-#endif
+    faceScalarNear = drawnScalarNear[c];
     cellScalarNear = scalarNearCell;
     interval = intervalOut;
     intervalValue0 = value0;
     intervalValue1 = value1;
     intervalIndex = j;
-    gl_Position = VCDCMatrix * vec4(corner, 1.0);
+    gl_Position = drawnClip[c];
     EmitVertex();
   }
 }

@@ -3,12 +3,11 @@ functions, cameras (some inside the mesh, some parallel), integration modes
 and attenuation conventions, one check per scene. Each render must report no error
 (the mapper reports any OpenGL error), give no NaN/Inf pixel, and agree with
 the exact reference in float within 1/1024 (Delaunay meshes, which the
-visibility orders sort exactly) on every pixel both cover. Ties are counted
-instead, at most 1% of the covered pixels, 2 at least: pixels only one
-covers, and pixels over the bound where a cell's footprint edge passes within
-1/128 pixel of the centre (the rasteriser snaps vertices to 1/256 pixel, the
-reference intersects exactly; a ray grazing a nearly edge-on cell crosses a
-long chord within that distance).
+visibility orders sort exactly) on every pixel both cover. Pixels only one
+covers are ties (a ray that grazes a cell within float precision), counted:
+at most 1% of the covered pixels, 2 at least. Which rays meet a cell is the
+fragment shader's exact test, not the rasteriser's (each footprint is drawn
+slightly enlarged), so no pixel near a footprint edge is excused.
 Usage: TestFuzz.py [COUNT] [SEED] [CASE] [SORT MODE, default 2 = topological]
 (CASE: rerun that case alone and print its worst pixels and each sort mode's error)"""
 import sys
@@ -23,43 +22,8 @@ count = int(sys.argv[1]) if len(sys.argv) > 1 else 200
 seed = int(sys.argv[2]) if len(sys.argv) > 2 else 2026
 only = int(sys.argv[3]) if len(sys.argv) > 3 and sys.argv[3] != "all" else None  # rerun one case
 W = H = 40
-BOUND = 1 / 1024.0  # float, every pixel both cover that is not a tie
-EDGE = 1 / 128.0  # pixels: twice the sub-pixel precision (8 bits) of llvmpipe's and most GPUs' rasterisers
+BOUND = 1 / 1024.0  # float, every pixel both cover
 
-
-
-def near_footprint_edges(grid, cam, pixels):
-    """Whether a cell's footprint edge passes within EDGE of each marked pixel."""
-    near = np.zeros_like(pixels)
-    marked = list(zip(*np.nonzero(pixels)))
-    for (j, i), dist in zip(marked, S.footprint_edge_distance(grid, cam, W, H, marked) if marked else []):
-        near[j, i] = dist < EDGE
-    return near
-    m = cam.GetCompositeProjectionTransformMatrix(W / float(H), -1, 1)
-    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
-    pts = S.vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
-    h = np.c_[pts, np.ones(len(pts))] @ M.T
-    xy = (h[:, :2] / h[:, 3:4] + 1.0) * 0.5 * np.array([W, H]) - 0.5  # pixel centres at integers
-    cells = S.vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
-    edges = []
-    for tet in cells:
-        q = xy[tet]
-        for a in range(4):
-            for b in range(a + 1, 4):
-                # a hull edge: the other two corners lie on one side of it
-                e = q[b] - q[a]
-                side = [e[0] * (q[c][1] - q[a][1]) - e[1] * (q[c][0] - q[a][0]) for c in range(4) if c not in (a, b)]
-                if side[0] * side[1] >= 0:
-                    edges.append((q[a], q[b]))
-    for j, i in zip(*np.nonzero(pixels)):
-        p = np.array([i, j], float)
-        for a, b in edges:
-            e = b - a
-            t = np.clip(np.dot(p - a, e) / max(np.dot(e, e), 1e-300), 0.0, 1.0)
-            if np.linalg.norm(a + t * e - p) < EDGE:
-                near[j, i] = True
-                break
-    return near
 errors = []
 mapper = S.vtkPartialPreIntegrationMapper()
 mapper.SetDepthSortMode(int(sys.argv[4]) if len(sys.argv) > 4 else 2)
@@ -76,6 +40,7 @@ renderer.AddVolume(volume)
 reference = S.vtkPartialPreIntegrationReference()
 checks = Checks()
 worst = 0.0
+total_ties = 0
 for k in range(count) if only is None else [only]:
     rng = np.random.default_rng(seed * 1000 + k)
     grid = S.random_mesh(n_points=int(rng.integers(6, 40)), seed=int(rng.integers(1 << 30)),
@@ -122,25 +87,18 @@ for k in range(count) if only is None else [only]:
     reference.Render(grid, prop, cam, W, H, out)
     exact = S.vtk_to_numpy(out).reshape(H, W, 4).copy()
     finite = bool(np.isfinite(img).all())
-    # The GPU's rasteriser decides which cells cover a pixel with its vertices
-    # snapped to 1/256 pixel; the reference decides exactly. Where a cell's
-    # footprint edge passes within EDGE of a pixel centre (a ray grazing a
-    # cell, steeply so where faces are nearly edge-on) the two may differ:
-    # such pixels, and pixels only one covers, are ties, counted and bounded.
     both = (img[..., 3] > 0) & (exact[..., 3] > 0)
     d = np.abs(img - exact).max(axis=2)
-    over = both & (d > BOUND)
-    near = near_footprint_edges(grid, cam, over)
-    ties = int(((img[..., 3] > 0) != (exact[..., 3] > 0)).sum() + (over & near).sum())
-    err = float(d[both & ~(over & near)].max(initial=0.0)) if finite else float("inf")
+    ties = int(((img[..., 3] > 0) != (exact[..., 3] > 0)).sum())
+    err = float(d[both].max(initial=0.0)) if finite else float("inf")
     worst = max(worst, err)
+    total_ties += ties
     bad = len(errors) > before or not finite or err > BOUND or ties > max(2, 0.01 * both.sum())
     if only is not None:
-        d = np.abs(img - exact).max(axis=2)
-        print("  ties", ties, "pixels off by > bound:", int(over.sum()), "of which near a footprint edge:", int((over & near).sum()), "covered", int((exact[..., 3] > 0).sum()), "gpu covered", int((img[..., 3] > 0).sum()))
-        for idx in np.argsort(np.where(both, d, 0).ravel())[::-1][:6]:
-            j, i = divmod(int(idx), W)
-            print("  pixel", j, i, "near an edge" if near[j, i] else "", "gpu", img[j, i], "exact", exact[j, i])
+        print("  ties", ties, "pixels off by > bound:", int((both & (d > BOUND)).sum()), "covered", int((exact[..., 3] > 0).sum()), "gpu covered", int((img[..., 3] > 0).sum()))
+        order = [divmod(int(idx), W) for idx in np.argsort(np.where(both, d, 0).ravel())[::-1][:6]]
+        for (j, i), edge in zip(order, S.footprint_edge_distance(grid, cam, W, H, order)):
+            print("  pixel", j, i, "footprint edge %.2g px away" % edge, "gpu", img[j, i], "exact", exact[j, i])
         sort_mode = mapper.GetDepthSortMode()
         for other in (0, 1, 2):
             mapper.SetDepthSortMode(other)
@@ -151,5 +109,5 @@ for k in range(count) if only is None else [only]:
     checks.check(not bad, "case %d: %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (
         k, grid.GetNumberOfCells(), mode, conv, "parallel" if cam.GetParallelProjection() else "perspective",
         ", camera inside" if inside else "", err, ties, len(errors) - before, finite))
-print("%d random scenes: worst error %.3g (bound %.3g)" % (count, worst, BOUND))
+print("%d random scenes: worst error %.3g (bound %.3g), %d ties in all" % (count, worst, BOUND, total_ties))
 sys.exit(checks.finish())
