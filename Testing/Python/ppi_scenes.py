@@ -265,17 +265,7 @@ def footprint_edge_distance(grid, camera, width, height, pixels):
     `camera` at width x height. Where it is below the rasteriser's sub-pixel
     precision the GPU and the exact reference may disagree on whether the
     ray meets that cell (a rasterisation tie)."""
-    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
-    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
-    pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
-    h = np.c_[pts, np.ones(len(pts))] @ M.T
-    xy = (h[:, :2] / h[:, 3:4] + 1.0) * 0.5 * np.array([width, height]) - 0.5
-    conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray())
-    offsets = vtk_to_numpy(grid.GetCells().GetOffsetsArray())
-    tets = conn.reshape(-1, 4) if len(offsets) - 1 == len(conn) // 4 else None
-    if tets is None:
-        raise ValueError("footprint_edge_distance: tetrahedra only")
-    q = xy[tets]  # cells x 4 corners x 2
+    q = _projected_corners(grid, camera, width, height)
     starts, ends = [], []
     for a in range(4):
         for b in range(a + 1, 4):
@@ -295,3 +285,285 @@ def footprint_edge_distance(grid, camera, width, height, pixels):
         t = np.clip(((p - a) * e).sum(axis=1) / ee, 0.0, 1.0)
         out.append(float(np.sqrt((((a + t[:, None] * e) - p) ** 2).sum(axis=1)).min()))
     return out
+
+
+def tetrahedralize_grid(shape):
+    """Tetrahedra of a structured grid of ni x nj x nk points (ids in C order,
+    k fastest): each hexahedron split into 6 tetrahedra around its 000-111
+    diagonal (Kuhn), conforming across hexahedra. An (n, 4) array of ids."""
+    ni, nj, nk = shape
+    base = np.arange(ni * nj * nk).reshape(ni, nj, nk)[:-1, :-1, :-1].ravel()
+    step = np.array([nj * nk, nk, 1])
+    tets = []
+    for a, b, c in [(0, 1, 2), (0, 2, 1), (1, 0, 2), (1, 2, 0), (2, 0, 1), (2, 1, 0)]:
+        v1 = base + step[a]
+        v2 = v1 + step[b]
+        tets.append(np.stack([base, v1, v2, v2 + step[c]], axis=1))
+    return np.concatenate(tets)
+
+
+def grid_from_arrays(points, tets, scalars):
+    """A vtkUnstructuredGrid of tetrahedra from numpy arrays, point scalars 's'."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    grid = vtk.vtkUnstructuredGrid()
+    pts = vtk.vtkPoints()
+    pts.SetData(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True))
+    grid.SetPoints(pts)
+    cells = vtk.vtkCellArray()
+    conn = numpy_to_vtkIdTypeArray(np.ascontiguousarray(tets.ravel(), dtype=np.int64), deep=True)
+    offsets = numpy_to_vtkIdTypeArray(np.arange(0, 4 * len(tets) + 1, 4, dtype=np.int64), deep=True)
+    cells.SetData(offsets, conn)
+    grid.SetCells(vtk.VTK_TETRA, cells)
+    arr = numpy_to_vtk(np.ascontiguousarray(scalars, dtype=np.float32), deep=True)
+    arr.SetName("s")
+    grid.GetPointData().SetScalars(arr)
+    return grid
+
+
+def signed_volumes(grid):
+    """Six times the signed volume of each tetrahedron (negative: inverted)."""
+    p = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    t = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    e1, e2, e3 = (p[t[:, k]] - p[t[:, 0]] for k in (1, 2, 3))
+    return np.einsum("ij,ij->i", e1, np.cross(e2, e3))
+
+
+def folded_shell(shape="U", nu=60, nv=12, nw=2, thickness=0.05, gap=0.01, width=1.0, arm=1.0,
+                 jitter=0.25, inverted=0.0, seed=1):
+    """A thin slab (nw cells thick, nu along, nv across) bent in the x-z plane
+    into a U (two arms joined by a half circle) or an S (three arms joined by
+    two half circles), `gap` between the arms: a mesh crushed and folded onto
+    itself, whose rays leave it and re-enter. The slab is tetrahedralized flat
+    (6 tetrahedra per hexahedron, nodes denser along the bends, each
+    node moved at random by up to `jitter` of a cell inside the slab, so the
+    cells are irregular, not cospherical), every cell positively oriented,
+    then bent (no cell inverted). `inverted`: that fraction of the
+    interior nodes is pushed across the next layer of nodes along the
+    thickness, turning cells inside out (negative volume: signed_volumes) and
+    making them overlap their neighbours, as in a crushed simulation result.
+    The field is smooth in the slab's own (material) coordinates, in [0.15, 0.85]."""
+    rng = np.random.default_rng(seed)
+    bends = {"U": [1], "S": [1, -1]}[shape]
+    radius = 0.5 * (gap + thickness)
+    total = arm + len(bends) * (np.pi * radius + arm)
+    # centre line: its tangent's angle phi(s), integrated finely
+    fine = np.linspace(0.0, total, 20001)
+    phi = np.zeros_like(fine)
+    start = arm
+    for sign in bends:
+        phi += sign * np.clip((fine - start) / radius, 0.0, np.pi)
+        start += np.pi * radius + arm
+    step = fine[1] - fine[0]
+    cx, cz = (np.concatenate([[0.0], np.cumsum(0.5 * (f(phi[1:]) + f(phi[:-1])) * step)])
+              for f in (np.cos, np.sin))
+    # nodes along the slab denser in the bends (8 times at least, 10 cells per
+    # bend at least): the bending inverts no cell
+    arms, length = len(bends) + 1, np.pi * radius
+    if nu <= 10 * len(bends):
+        raise ValueError("folded_shell: nu must exceed 10 per bend")
+    dense = max(8.0, 10.0 * arms * arm / (length * (nu - 10 * len(bends))))
+    bend = np.abs(np.gradient(phi, step)) > 0
+    near = np.abs(fine[:, None] - fine[bend][None, ::50]).min(axis=1)  # distance to a bend
+    density = 1.0 + (dense - 1.0) * np.exp(-near / (2.0 * radius))
+    cdf = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * step)])
+    along = np.interp(np.linspace(0.0, cdf[-1], nu + 1), cdf, fine)
+    I, J, K = np.meshgrid(np.arange(nu + 1), np.arange(nv + 1), np.arange(nw + 1), indexing="ij")
+    flat = np.stack([along[I], J * (width / nv), K * (thickness / nw)], axis=-1)
+    gaps = np.diff(along)
+    spacing = np.minimum(np.r_[gaps[0], gaps], np.r_[gaps, gaps[-1]])  # the smaller cell beside each node
+    cell = np.stack([spacing[I], np.full(I.shape, width / nv), np.full(I.shape, thickness / nw)], axis=-1)
+    move = rng.uniform(-jitter, jitter, flat.shape) * cell
+    move[..., 0] *= (I > 0) & (I < nu)
+    move[..., 1] *= (J > 0) & (J < nv)
+    move[..., 2] *= (K > 0) & (K < nw)
+    tets = tetrahedralize_grid((nu + 1, nv + 1, nw + 1))
+    volumes = lambda p: np.einsum("ij,ij->i", p[tets[:, 1]] - p[tets[:, 0]],
+                                  np.cross(p[tets[:, 2]] - p[tets[:, 0]], p[tets[:, 3]] - p[tets[:, 0]]))
+    flip = volumes(flat.reshape(-1, 3)) < 0  # the hexahedra's handedness
+    tets[flip] = tets[flip][:, [0, 2, 1, 3]]
+
+    def bent(f):
+        u, v, w = f[..., 0], f[..., 1], f[..., 2] - 0.5 * thickness
+        x0, z0, ph = (np.interp(u, fine, a) for a in (cx, cz, phi))
+        return np.stack([x0 - w * np.sin(ph), v, z0 + w * np.cos(ph)], axis=-1).reshape(-1, 3)
+    for _ in range(20):  # no jitter at the nodes of a cell the jitter or the bending inverts
+        bad = np.unique(tets[volumes(bent(flat + move)) <= 0])
+        if len(bad) == 0:
+            break
+        move.reshape(-1, 3)[bad] = 0.0
+    flat = flat + move
+    if (volumes(bent(flat)) <= 0).any():
+        raise ValueError("folded_shell: the bending inverts cells (more nodes along the slab)")
+    if inverted > 0:
+        interior = (I > 0) & (I < nu) & (J > 0) & (J < nv) & (K > 0) & (K < nw)
+        pick = interior & (rng.random(interior.shape) < inverted)
+        toward = np.where(K < 0.5 * nw, 1.0, -1.0)  # towards the middle: it stays in the slab
+        flat[..., 2] += pick * toward * cell[..., 2] * rng.uniform(1.2, 1.6, interior.shape)
+    pts = bent(flat)
+    u, v, w = flat[..., 0], flat[..., 1], flat[..., 2] / thickness - 0.5
+    s = (0.5 + 0.25 * np.sin(3 * np.pi * u / total) * np.cos(np.pi * v / width) + 0.2 * w).reshape(-1)
+    return grid_from_arrays(pts, tets, s)
+
+
+def folded_property(thickness=0.05):
+    """A translucent map for the folded shells: every arm shows through."""
+    prop = vtk.vtkVolumeProperty()
+    color = vtk.vtkColorTransferFunction()
+    for p in [(0.2, 0.1, 0.2, 0.9), (0.5, 0.9, 0.9, 0.3), (0.8, 0.9, 0.1, 0.1)]:
+        color.AddRGBPoint(*p)
+    opacity = vtk.vtkPiecewiseFunction()
+    opacity.AddPoint(0.2, 0.1)
+    opacity.AddPoint(0.8, 0.6)
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(thickness)
+    prop.ShadeOff()
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+def _projected_corners(grid, camera, width, height):
+    """Each tetrahedron's corners in pixels (cells x 4 x 2), pixel centres at integers."""
+    conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray())
+    if grid.GetCells().GetOffsetsArray().GetNumberOfTuples() - 1 != len(conn) // 4:
+        raise ValueError("tetrahedra only")
+    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
+    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+    pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    h = np.c_[pts, np.ones(len(pts))] @ M.T
+    xy = (h[:, :2] / h[:, 3:4] + 1.0) * 0.5 * np.array([width, height]) - 0.5
+    return xy[conn.reshape(-1, 4)]
+
+
+def near_footprint_edge_mask(grid, camera, width, height, eps=1 / 128.0):
+    """Pixels (rows x columns) whose centre lies within eps pixels of an edge of
+    some cell's projected footprint: footprint_edge_distance < eps for the
+    whole image at once (each edge tested against the pixel centres of its
+    bounding box)."""
+    q = _projected_corners(grid, camera, width, height)
+    a_list, b_list = [], []
+    for a in range(4):
+        for b in range(a + 1, 4):
+            c, d = [k for k in range(4) if k not in (a, b)]
+            e = q[:, b] - q[:, a]
+            side_c = e[:, 0] * (q[:, c, 1] - q[:, a, 1]) - e[:, 1] * (q[:, c, 0] - q[:, a, 0])
+            side_d = e[:, 0] * (q[:, d, 1] - q[:, a, 1]) - e[:, 1] * (q[:, d, 0] - q[:, a, 0])
+            hull = side_c * side_d >= 0
+            a_list.append(q[hull, a])
+            b_list.append(q[hull, b])
+    A, B = np.concatenate(a_list), np.concatenate(b_list)
+    lo = np.ceil(np.minimum(A, B) - eps).astype(np.int64)
+    hi = np.floor(np.maximum(A, B) + eps).astype(np.int64)
+    lo = np.maximum(lo, 0)
+    hi = np.minimum(hi, [width - 1, height - 1])
+    keep = (hi >= lo).all(axis=1)
+    A, B, lo, hi = A[keep], B[keep], lo[keep], hi[keep]
+    mask = np.zeros((height, width), bool)
+    span = hi - lo + 1
+    count = span[:, 0] * span[:, 1]
+    for start in range(0, len(A), 200000):
+        sl = slice(start, start + 200000)
+        n = count[sl]
+        edge = np.repeat(np.arange(len(n)), n)
+        k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
+        sx = span[sl][edge, 0]
+        px = lo[sl][edge, 0] + k % sx
+        py = lo[sl][edge, 1] + k // sx
+        a, e = A[sl][edge], (B - A)[sl][edge]
+        p = np.stack([px, py], axis=1).astype(np.float64)
+        t = np.clip(((p - a) * e).sum(axis=1) / np.maximum((e * e).sum(axis=1), 1e-300), 0.0, 1.0)
+        near = (((a + t[:, None] * e - p) ** 2).sum(axis=1)) < eps * eps
+        mask[py[near], px[near]] = True
+    return mask
+
+
+def compare_float(image, exact, grid, camera, bound=1 / 1024.0, overlap=None):
+    """Our float image against the exact one, as TestFuzz compares them: every
+    pixel both cover within `bound`, except rasterisation ties (pixels over it
+    whose centre lies within 1/128 px of a cell's footprint edge, and pixels
+    only one covers). Returns max (over the pixels that are no tie), rms (all
+    pixels, RGBA), over (pixels over the bound that are no tie), ties. With
+    `overlap` (overlap_pixels(..., entry_ties=True)), max and over leave out
+    those pixels, overlap_max is the error there but at entry ties,
+    overlap_rms the rms there."""
+    h, w = exact.shape[:2]
+    diff = image.astype(np.float64) - exact
+    d = np.abs(diff).max(axis=2)
+    both = (image[..., 3] > 0) & (exact[..., 3] > 0)
+    over = both & (d > bound)
+    near = near_footprint_edge_mask(grid, camera, w, h) if over.any() else np.zeros_like(over)
+    tie = (over & near) | ((image[..., 3] > 0) != (exact[..., 3] > 0))
+    apart = np.zeros_like(tie) if overlap is None else overlap[0]
+    out = {"max": float(d[both & ~tie & ~apart].max(initial=0.0)),
+           "rms": float(np.sqrt((diff ** 2).mean())),
+           "over": int((over & ~tie & ~apart).sum()), "ties": int(tie.sum()), "covered": int(both.sum())}
+    if overlap is not None:
+        overlap, tied = overlap
+        out["overlap_max"] = float(d[both & overlap & ~tied & ~tie].max(initial=0.0))
+        out["overlap_rms"] = float(np.sqrt((diff[overlap] ** 2).mean())) if overlap.any() else 0.0
+        out["overlap_pixels"] = int(overlap.sum())
+        out["entry_ties"] = int(tied.sum())
+    return out
+
+
+def overlap_pixels(grid, camera, width, height, entry_ties=False):
+    """Pixels whose ray crosses two cells that overlap along it (segments
+    sharing more than a point: cells inverted or folded over each other). Each
+    cell's segment on each ray through a pixel centre is intersected exactly
+    as the reference does (barycentric half-spaces). With entry_ties, also the
+    pixels where two overlapping segments begin at the same point (a cell
+    folded over its neighbour, entered through their shared face): there the
+    reference's order of the two is left to rounding."""
+    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
+    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+    inv = np.linalg.inv(M)
+    pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    q = _projected_corners(grid, camera, width, height)
+    lo = np.maximum(np.ceil(q.min(axis=1)).astype(np.int64), 0)
+    hi = np.minimum(np.floor(q.max(axis=1)).astype(np.int64), [width - 1, height - 1])
+    # barycentric half-spaces of each cell: beta = G x + g
+    p = pts[tets]
+    T = np.stack([p[:, k] - p[:, 0] for k in (1, 2, 3)], axis=2)  # columns e1 e2 e3
+    ok = np.abs(np.linalg.det(T)) > 0
+    Ti = np.zeros_like(T)
+    Ti[ok] = np.linalg.inv(T[ok])
+    span = np.maximum(hi - lo + 1, 0)
+    count = np.where(ok & (span > 0).all(axis=1), span[:, 0] * span[:, 1], 0)
+    cell = np.repeat(np.arange(len(tets)), count)
+    k = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+    px = lo[cell, 0] + k % span[cell, 0]
+    py = lo[cell, 1] + k // span[cell, 0]
+    ndc = np.stack([2.0 * (px + 0.5) / width - 1.0, 2.0 * (py + 0.5) / height - 1.0], axis=1)
+    near = np.c_[ndc, -np.ones(len(ndc)), np.ones(len(ndc))] @ inv.T
+    far = np.c_[ndc, np.ones(len(ndc)), np.ones(len(ndc))] @ inv.T
+    o = near[:, :3] / near[:, 3:]
+    d = far[:, :3] / far[:, 3:] - o
+    # beta_1..3 = Ti (x - p0), beta_0 = 1 - sum
+    A = np.einsum("nij,nj->ni", Ti[cell], o - p[cell, 0])
+    B = np.einsum("nij,nj->ni", Ti[cell], d)
+    A = np.c_[1.0 - A.sum(axis=1), A]
+    B = np.c_[-B.sum(axis=1), B]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = -A / B
+        tin = np.where(B > 0, t, -np.inf).max(axis=1)
+        tout = np.where(B < 0, t, np.inf).min(axis=1)
+        inside = ((B != 0) | (A >= 0)).all(axis=1)
+    tin, tout = np.maximum(tin, 0.0), np.minimum(tout, 1.0)
+    hit = inside & (tout > tin)
+    pix = (py * width + px)[hit]
+    tin, tout = tin[hit], tout[hit]
+    order = np.lexsort((tin, pix))
+    pix, tin, tout = pix[order], tin[order], tout[order]
+    # the farthest exit so far within each pixel's run of segments
+    reach = np.maximum.accumulate(tout + 2.0 * np.searchsorted(np.unique(pix), pix))
+    reach -= 2.0 * np.searchsorted(np.unique(pix), pix)
+    same = np.r_[False, pix[1:] == pix[:-1]]
+    over = same & (tin < np.r_[0.0, reach[:-1]] - 1e-9)
+    mask = np.zeros(width * height, bool)
+    mask[pix[over]] = True
+    if not entry_ties:
+        return mask.reshape(height, width)
+    tied = np.zeros(width * height, bool)
+    tied[pix[over & (tin - np.r_[0.0, tin[:-1]] < 1e-9)]] = True
+    return mask.reshape(height, width), tied.reshape(height, width)
