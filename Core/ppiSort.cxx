@@ -77,9 +77,9 @@ void DepthSorter::SortPower(const double* spheres, const float* centroids, size_
 
 size_t DepthSorter::MemoryBytes() const
 {
-  return 4 * (this->Rank.capacity() + this->Heap.capacity() + this->InDegree.capacity() +
-           this->Keys.capacity() + this->KeysTmp.capacity() + this->OrderTmp.capacity() +
-           this->OrderTmp2.capacity()) +
+  return 4 * (this->Priority.capacity() + this->Rank.capacity() + this->Heap.capacity() +
+           this->InDegree.capacity() + this->Keys.capacity() + this->KeysTmp.capacity() +
+           this->OrderTmp.capacity() + this->OrderTmp2.capacity()) +
     this->Behind.capacity();
 }
 
@@ -121,7 +121,8 @@ void DepthSorter::RadixSort(std::vector<uint32_t>& order)
 
 namespace ppi
 {
-void TetNeighbors(const uint32_t* tets, size_t n, std::vector<int32_t>& neighbors)
+void TetNeighbors(
+  const uint32_t* tets, size_t n, std::vector<int32_t>& neighbors, const float* planes)
 {
   struct Face
   {
@@ -155,19 +156,28 @@ void TetNeighbors(const uint32_t* tets, size_t n, std::vector<int32_t>& neighbor
     {
       ++j;
     }
+    // the gradients of the two cells' barycentric coordinates across the face
+    // point into each cell: the same way if both lie on one side
+    const float* g0 = planes ? planes + 4 * faces[i].Slot : nullptr;
+    const float* g1 = planes ? planes + 4 * faces[i + 1].Slot : nullptr;
+    const bool folded = j - i == 2 && planes &&
+      static_cast<double>(g0[0]) * g1[0] + static_cast<double>(g0[1]) * g1[1] +
+          static_cast<double>(g0[2]) * g1[2] > 0;
     if (j - i == 2)
     {
-      neighbors[faces[i].Slot] = static_cast<int32_t>(faces[i + 1].Slot / 4);
-      neighbors[faces[i + 1].Slot] = static_cast<int32_t>(faces[i].Slot / 4);
+      neighbors[faces[i].Slot] = folded ? -2 : static_cast<int32_t>(faces[i + 1].Slot / 4);
+      neighbors[faces[i + 1].Slot] = folded ? -2 : static_cast<int32_t>(faces[i].Slot / 4);
     }
     i = j;
   }
 }
 
-size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbors, size_t n,
-  const double eye[3], const double direction[3], bool perspective,
-  const std::vector<uint32_t>& priority, std::vector<uint32_t>& order)
+size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbors,
+  const float* centroids, size_t n, const double eye[3], const double direction[3],
+  bool perspective, std::vector<uint32_t>& order)
 {
+  std::vector<uint32_t>& priority = this->Priority;
+  this->Sort(centroids, n, eye, direction, perspective, priority);
   this->Rank.resize(n);
   for (size_t r = 0; r < n; ++r)
   {
@@ -199,7 +209,7 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   // Kahn's algorithm, the free cell first in priority order first. Free cells
   // ahead of the scan position are only flagged (the scan finds them); a heap
   // holds just those freed behind it. When the priority order is nearly
-  // consistent with adjacency (power distance on well-shaped meshes), the
+  // consistent with adjacency (the centroid order on well-shaped meshes), the
   // heap stays almost empty and the pass is linear.
   order.clear();
   order.reserve(n);

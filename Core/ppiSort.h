@@ -13,9 +13,15 @@
 
 namespace ppi
 {
-/// The cell across each face (face k opposite corner k) of each tetrahedron,
-/// -1 on the boundary (or where more than two cells share a face).
-void TetNeighbors(const uint32_t* tets, size_t n, std::vector<int32_t>& neighbors);
+/**
+ * The cell across each face (face k opposite corner k) of each tetrahedron,
+ * -1 on the boundary (or where more than two cells share a face). With
+ * planes (16 floats per cell, the barycentric half-spaces): -2 where the two
+ * cells lie on the same side of their shared face (one is inverted: they
+ * overlap, and the face says nothing of their order).
+ */
+void TetNeighbors(
+  const uint32_t* tets, size_t n, std::vector<int32_t>& neighbors, const float* planes = nullptr);
 
 class DepthSorter
 {
@@ -43,25 +49,25 @@ public:
   /**
    * Visibility order constrained by face adjacency (MPVO, Williams 1992): a
    * cell is drawn only after every neighbour behind it, seen through the
-   * shared face; among the cells free to go next, the one first in `priority`
-   * (a back-to-front depth order, e.g. SortPower's) goes first, which also
-   * orders disconnected parts of non-convex meshes by depth (as MPVONC does).
-   * Exact for convex meshes whose in-front relation is acyclic; cycles are
-   * broken in priority order. planes: 16 floats per cell, the barycentric
-   * half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face k is opposite
-   * corner k); neighbors: 4 per cell (TetNeighbors). Returns the number of
-   * cycles that had to be broken.
+   * shared face. Among the cells free to go next, the farthest by centroid
+   * (Sort's order) goes first, which also orders disconnected parts of
+   * non-convex meshes by depth (as MPVONC does). Exact for convex meshes
+   * whose in-front relation is acyclic and whose cells do not overlap; cycles
+   * are broken in the centroid order. planes: 16 floats per
+   * cell, the barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its
+   * corners (face k is opposite corner k); neighbors: 4 per cell
+   * (TetNeighbors). Returns the number of cycles that had to be broken.
    */
-  size_t SortTopological(const float* planes, const int32_t* neighbors, size_t n,
-    const double eye[3], const double direction[3], bool perspective,
-    const std::vector<uint32_t>& priority, std::vector<uint32_t>& order);
+  size_t SortTopological(const float* planes, const int32_t* neighbors, const float* centroids,
+    size_t n, const double eye[3], const double direction[3], bool perspective,
+    std::vector<uint32_t>& order);
 
   /// Bytes held by the sorter's work buffers.
   size_t MemoryBytes() const;
 
 private:
   void RadixSort(std::vector<uint32_t>& order);
-  std::vector<uint32_t> Rank, Heap;
+  std::vector<uint32_t> Priority, Rank, Heap;
   std::vector<int32_t> InDegree;
   std::vector<uint8_t> Behind; // per cell: bit k set if the neighbour across face k is in front
   std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;

@@ -343,12 +343,10 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
   {
     if (this->Neighbors.size() != this->Tets.size())
     {
-      ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors);
+      ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors, this->Planes.data());
     }
-    this->Sorter.SortPower(this->Spheres.data(), this->Centroids.data(), ncells, eye, dir,
-      perspective, this->PowerOrder);
     self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Planes.data(),
-      this->Neighbors.data(), ncells, eye, dir, perspective, this->PowerOrder, this->Order));
+      this->Neighbors.data(), this->Centroids.data(), ncells, eye, dir, perspective, this->Order));
   }
   else if (self->DepthSortMode == Mapper::POWER_DISTANCE)
   {
