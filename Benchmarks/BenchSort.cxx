@@ -3,7 +3,7 @@
 // without adjacency (its worst case for the priority handling). Then a convex
 // mesh (a jittered cube grid, 6 tetrahedra per hexahedron, about as many
 // cells) with its real adjacency: the default order as the mapper makes it
-// each frame, the per-mesh set-up (neighbours) timed apart.
+// each frame, the per-mesh set-up (neighbours, boundary) timed apart.
 #include "ppiSort.h"
 #include "ppiTetra.h"
 #include <chrono>
@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   std::vector<int32_t> nbr;
   auto s0 = std::chrono::steady_clock::now();
   ppi::TetNeighbors(tets.data(), nt, nbr, pl.data());
+  const bool convex = s.SetBoundary(pts.data(), 4, tets.data(), nbr.data(), nt);
   auto s1 = std::chrono::steady_clock::now();
   double ceye[3] = { 0.3, 0.4, 3.0 }, cdir[3] = { -0.1, -0.13, -1.0 };
   size_t cycles = 0;
@@ -70,7 +71,7 @@ int main(int argc, char** argv) {
     cycles += s.SortTopological(pl.data(), nbr.data(), cen.data(), nt, ceye, cdir, true, order);
   }
   auto s3 = std::chrono::steady_clock::now();
-  std::printf("convex mesh, %zu cells: per mesh: neighbours %.1f ms; per frame: default order (topological) %.1f ms, %zu cycles\n",
-    nt, std::chrono::duration<double, std::milli>(s1 - s0).count(),
+  std::printf("convex mesh, %zu cells: per mesh: neighbours and boundary %.1f ms (%s); per frame: default order (topological) %.1f ms, %zu cycles\n",
+    nt, std::chrono::duration<double, std::milli>(s1 - s0).count(), convex ? "convex" : "NOT CONVEX",
     std::chrono::duration<double, std::milli>(s3 - s2).count() / reps, cycles / reps);
 }

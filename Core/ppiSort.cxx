@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <functional>
+#include <numeric>
 
 namespace ppi
 {
@@ -77,10 +79,17 @@ void DepthSorter::SortPower(const double* spheres, const float* centroids, size_
 
 size_t DepthSorter::MemoryBytes() const
 {
-  return 4 * (this->Priority.capacity() + this->Rank.capacity() + this->Heap.capacity() +
-           this->InDegree.capacity() + this->Keys.capacity() + this->KeysTmp.capacity() +
-           this->OrderTmp.capacity() + this->OrderTmp2.capacity()) +
-    this->Behind.capacity();
+  size_t words = this->Rank.capacity() + this->Heap.capacity() + this->InDegree.capacity() +
+    this->Keys.capacity() + this->KeysTmp.capacity() + this->OrderTmp.capacity() +
+    this->OrderTmp2.capacity() + this->Priority.capacity() + this->BoundarySlots.capacity() +
+    this->BoundaryCorners.capacity() + sizeof(Flat) / 4 * this->Projected.capacity() +
+    6 * this->BinFaces.capacity();
+  for (const auto* v : { &this->Entry, &this->Exit, &this->BinStart, &this->Stamp, &this->Pairs,
+         &this->AfterStart, &this->After })
+  {
+    words += v->capacity();
+  }
+  return 4 * words + this->Behind.capacity();
 }
 
 void DepthSorter::RadixSort(std::vector<uint32_t>& order)
@@ -206,6 +215,12 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
       }
     }
   }
+  // boundary faces rays leave through before those behind them they re-enter through
+  const bool pairs = this->BoundaryCells == n && n > 0;
+  if (pairs)
+  {
+    this->BoundaryPairs(planes, n, eye, direction, perspective);
+  }
   // Kahn's algorithm, the free cell first in priority order first. Free cells
   // ahead of the scan position are only flagged (the scan finds them); a heap
   // holds just those freed behind it. When the priority order is nearly
@@ -270,8 +285,504 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
         }
       }
     }
+    for (uint32_t e = pairs ? this->AfterStart[c] : 0, end = pairs ? this->AfterStart[c + 1] : 0;
+         e < end; ++e)
+    {
+      const uint32_t a = this->After[e];
+      if (this->InDegree[a] > 0 && --this->InDegree[a] == 0)
+      {
+        release(a);
+      }
+    }
   }
   return cycles;
+}
+}
+
+namespace ppi
+{
+namespace
+{
+using Vec = std::array<double, 3>;
+Vec Sub(const Vec& a, const Vec& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+double Dot(const Vec& a, const Vec& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+Vec Cross(const Vec& a, const Vec& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+Vec Corner(const float* corners, int j)
+{
+  return { corners[3 * j], corners[3 * j + 1], corners[3 * j + 2] };
+}
+
+uint32_t Root(std::vector<uint32_t>& parent, uint32_t i)
+{
+  while (parent[i] != i)
+  {
+    i = parent[i] = parent[parent[i]];
+  }
+  return i;
+}
+
+// Where the corners of a face lie from the plane beta(x) = h.x + h[3] = 0 of
+// another: 1 all on its far side from the eye (or on it), -1 all on the eye's
+// side, 0 on both. eye: the sign of beta on the eye's side. Within a few
+// float roundings of the plane counts as on it.
+int Sides(const float* h, double eye, const float* corners)
+{
+  bool far = true, near = true;
+  for (int j = 0; j < 3; ++j)
+  {
+    const float* x = corners + 3 * j;
+    const double terms[4] = { h[0] * static_cast<double>(x[0]), h[1] * static_cast<double>(x[1]),
+      h[2] * static_cast<double>(x[2]), h[3] };
+    const double beta = eye * (terms[0] + terms[1] + terms[2] + terms[3]);
+    const double tolerance = 4e-7 *
+      (std::abs(terms[0]) + std::abs(terms[1]) + std::abs(terms[2]) + std::abs(terms[3]));
+    far = far && beta <= tolerance;
+    near = near && beta >= -tolerance;
+  }
+  return far ? 1 : near ? -1 : 0;
+}
+}
+
+// The part of convex polygon b inside convex polygon a: returns its area and
+// a point inside it (the mean of its corners). Each of a's edges adds a corner
+// at most: 8 from two quadrilaterals.
+double DepthSorter::Overlap(const Flat& a, const Flat& b, double point[2])
+{
+  double poly[2][16], *in = poly[0], *out = poly[1];
+  int count = b.Count;
+  std::copy(b.XY, b.XY + 2 * b.Count, in);
+  double turn = 0; // twice a's signed area: its corners' sense
+  for (int e = 0; e < a.Count; ++e)
+  {
+    const double* p = a.XY + 2 * e;
+    const double* q = a.XY + 2 * ((e + 1) % a.Count);
+    turn += p[0] * q[1] - p[1] * q[0];
+  }
+  for (int e = 0; e < a.Count && count > 0; ++e)
+  {
+    const double* p = a.XY + 2 * e;
+    const double* q = a.XY + 2 * ((e + 1) % a.Count);
+    auto inside = [&](const double* v) {
+      return ((q[0] - p[0]) * (v[1] - p[1]) - (q[1] - p[1]) * (v[0] - p[0])) * turn;
+    };
+    int m = 0;
+    for (int i = 0; i < count; ++i)
+    {
+      const double* u = in + 2 * i;
+      const double* v = in + 2 * ((i + 1) % count);
+      const double su = inside(u), sv = inside(v);
+      if (su >= 0)
+      {
+        out[2 * m] = u[0];
+        out[2 * m + 1] = u[1];
+        ++m;
+      }
+      if ((su >= 0) != (sv >= 0))
+      {
+        const double t = su / (su - sv);
+        out[2 * m] = u[0] + t * (v[0] - u[0]);
+        out[2 * m + 1] = u[1] + t * (v[1] - u[1]);
+        ++m;
+      }
+    }
+    count = m;
+    std::swap(in, out);
+  }
+  double area = 0;
+  point[0] = point[1] = 0;
+  for (int i = 0; i < count; ++i)
+  {
+    const double* u = in + 2 * i;
+    const double* v = in + 2 * ((i + 1) % count);
+    area += u[0] * v[1] - u[1] * v[0];
+    point[0] += u[0] / count;
+    point[1] += u[1] / count;
+  }
+  return 0.5 * std::abs(area);
+}
+
+double DepthSorter::Area(const Flat& a)
+{
+  double twice = 0;
+  for (int e = 0; e < a.Count; ++e)
+  {
+    const double* p = a.XY + 2 * e;
+    const double* q = a.XY + 2 * ((e + 1) % a.Count);
+    twice += p[0] * q[1] - p[1] * q[0];
+  }
+  return 0.5 * std::abs(twice);
+}
+
+// Whether convex polygons a and b overlap in more than an edge or a corner:
+// no edge of either separates them (separating axes).
+bool DepthSorter::Overlaps(const Flat& a, const Flat& b)
+{
+  for (int t = 0; t < 2; ++t)
+  {
+    const Flat& p = t ? b : a;
+    const Flat& other = t ? a : b;
+    for (int e = 0; e < p.Count; ++e)
+    {
+      const double* u = p.XY + 2 * e;
+      const double* v = p.XY + 2 * ((e + 1) % p.Count);
+      const double* w = p.XY + 2 * ((e + 2) % p.Count);
+      const double nx = u[1] - v[1], ny = v[0] - u[0];
+      const double own = nx * (w[0] - u[0]) + ny * (w[1] - u[1]);
+      const double eps = 1e-10 * (nx * nx + ny * ny) * std::abs(own);
+      bool apart = true;
+      for (int j = 0; j < other.Count && apart; ++j)
+      {
+        apart = (nx * (other.XY[2 * j] - u[0]) + ny * (other.XY[2 * j + 1] - u[1])) * own <= eps;
+      }
+      if (apart)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool DepthSorter::SetBoundary(const float* points, size_t stride, const uint32_t* tets,
+  const int32_t* neighbors, size_t n)
+{
+  this->BoundarySlots.clear();
+  this->BoundaryCorners.clear();
+  // edges of the boundary faces: (smaller id, larger id, face, opposite corner)
+  std::vector<std::array<uint32_t, 4>> edges;
+  for (size_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      if (neighbors[4 * c + k] != -1)
+      {
+        continue;
+      }
+      const uint32_t face = static_cast<uint32_t>(this->BoundarySlots.size());
+      this->BoundarySlots.push_back(static_cast<uint32_t>(4 * c + k));
+      uint32_t ids[3];
+      for (int j = 0, m = 0; j < 4; ++j)
+      {
+        if (j != k)
+        {
+          ids[m++] = tets[4 * c + j];
+        }
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        const float* p = points + stride * ids[j];
+        this->BoundaryCorners.insert(this->BoundaryCorners.end(), p, p + 3);
+        const uint32_t a = ids[j], b = ids[(j + 1) % 3];
+        edges.push_back({ std::min(a, b), std::max(a, b), face, ids[(j + 2) % 3] });
+      }
+    }
+  }
+  // convex: one closed surface (every edge on two faces, all connected), and
+  // at each edge each face's far corner on the inner side of the other face
+  std::sort(edges.begin(), edges.end());
+  std::vector<uint32_t> parent(this->BoundarySlots.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  bool convex = !edges.empty();
+  for (size_t i = 0; i < edges.size() && convex; i += 2)
+  {
+    const auto& e0 = edges[i];
+    if (i + 1 >= edges.size() || edges[i + 1][0] != e0[0] || edges[i + 1][1] != e0[1] ||
+      (i + 2 < edges.size() && edges[i + 2][0] == e0[0] && edges[i + 2][1] == e0[1]))
+    {
+      convex = false; // an open or non-manifold boundary
+      break;
+    }
+    const auto& e1 = edges[i + 1];
+    parent[Root(parent, e0[2])] = Root(parent, e1[2]);
+    for (int side = 0; side < 2 && convex; ++side)
+    {
+      const auto& e = side ? e1 : e0;
+      const auto& other = side ? e0 : e1;
+      const uint32_t slot = this->BoundarySlots[e[2]];
+      const Vec a = Corner(this->BoundaryCorners.data() + 9 * e[2], 0);
+      const Vec normal = Cross(Sub(Corner(this->BoundaryCorners.data() + 9 * e[2], 1), a),
+        Sub(Corner(this->BoundaryCorners.data() + 9 * e[2], 2), a));
+      const float* o = points + stride * tets[slot]; // the cell's corner opposite the face
+      const float* q = points + stride * other[3];
+      const Vec toCell = Sub({ o[0], o[1], o[2] }, a), toFar = Sub({ q[0], q[1], q[2] }, a);
+      const double inward = Dot(normal, toCell) > 0 ? 1.0 : -1.0;
+      // the far corner more than 1e-5 (radians, about) outside: concave here
+      convex = inward * Dot(normal, toFar) >=
+        -1e-5 * std::sqrt(Dot(normal, normal) * Dot(toFar, toFar));
+    }
+  }
+  for (uint32_t f = 0; f < parent.size() && convex; ++f)
+  {
+    convex = Root(parent, f) == Root(parent, 0);
+  }
+  this->BoundaryCells = convex ? 0 : n;
+  if (convex)
+  {
+    this->BoundarySlots.clear();
+    this->BoundaryCorners.clear();
+  }
+  this->BoundarySlots.shrink_to_fit();
+  this->BoundaryCorners.shrink_to_fit();
+  return convex;
+}
+
+void DepthSorter::BoundaryPairs(const float* planes, size_t n, const double eye[3],
+  const double direction[3], bool perspective)
+{
+  // screen axes U, V across the direction of view D; depth z along D
+  const double dn = std::sqrt(direction[0] * direction[0] + direction[1] * direction[1] +
+    direction[2] * direction[2]);
+  const Vec D = { direction[0] / dn, direction[1] / dn, direction[2] / dn };
+  Vec axis = { 0, 0, 0 };
+  axis[std::abs(D[0]) < std::abs(D[1]) ? (std::abs(D[0]) < std::abs(D[2]) ? 0 : 2)
+                                       : (std::abs(D[1]) < std::abs(D[2]) ? 1 : 2)] = 1;
+  Vec U = Cross(D, axis);
+  const double un = std::sqrt(Dot(U, U));
+  U = { U[0] / un, U[1] / un, U[2] / un };
+  const Vec V = Cross(D, U);
+  const Vec E = perspective ? Vec{ eye[0], eye[1], eye[2] } : Vec{ 0, 0, 0 };
+  // each boundary face on the screen (perspective: its part in front of the
+  // eye); rays enter its cell through it or leave through it
+  const size_t nf = this->BoundarySlots.size();
+  this->Projected.resize(nf);
+  this->Entry.clear();
+  this->Exit.clear();
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  bool whole = false; // an entry face in front of the eye, not clipped
+  for (uint32_t f = 0; f < nf; ++f)
+  {
+    const float* g = planes + 4 * this->BoundarySlots[f];
+    const double side = perspective
+      ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
+      : -(g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
+    Flat& r = this->Projected[f];
+    Vec p[3];
+    double z[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      p[j] = Sub(Corner(this->BoundaryCorners.data() + 9 * f, j), E);
+      z[j] = Dot(p[j], D);
+    }
+    r.Near = std::min({ z[0], z[1], z[2] });
+    r.Far = std::max({ z[0], z[1], z[2] });
+    const double front = perspective ? 1e-6 * r.Far : -1e300; // nearer: behind the eye
+    r.Count = 0;
+    for (int j = 0; j < 3 && r.Far > front; ++j)
+    {
+      const int k = (j + 1) % 3;
+      Vec kept[2];
+      int m = 0;
+      if (z[j] > front)
+      {
+        kept[m++] = p[j];
+      }
+      if ((z[j] > front) != (z[k] > front))
+      {
+        const double t = (front - z[j]) / (z[k] - z[j]);
+        kept[m++] = { p[j][0] + t * (p[k][0] - p[j][0]), p[j][1] + t * (p[k][1] - p[j][1]),
+          p[j][2] + t * (p[k][2] - p[j][2]) };
+      }
+      for (int i = 0; i < m; ++i)
+      {
+        const double w = perspective ? Dot(kept[i], D) : 1.0;
+        double* xy = r.XY + 2 * r.Count++;
+        xy[0] = Dot(kept[i], U) / w;
+        xy[1] = Dot(kept[i], V) / w;
+        for (int a = 0; a < 2; ++a)
+        {
+          r.Box[a] = r.Count > 1 ? std::min(r.Box[a], xy[a]) : xy[a];
+          r.Box[2 + a] = r.Count > 1 ? std::max(r.Box[2 + a], xy[a]) : xy[a];
+        }
+      }
+    }
+    if (r.Count < 3 || side == 0)
+    {
+      continue; // behind the eye, or edge on
+    }
+    (side < 0 ? this->Entry : this->Exit).push_back(f);
+    const bool clipped = r.Near <= front;
+    if (side < 0 && !(clipped && whole))
+    {
+      // the bins span the entry faces, or those the eye's plane does not clip if any
+      if (!clipped && !whole)
+      {
+        lo[0] = lo[1] = 1e300;
+        hi[0] = hi[1] = -1e300;
+        whole = true;
+      }
+      for (int a = 0; a < 2; ++a)
+      {
+        lo[a] = std::min(lo[a], r.Box[a]);
+        hi[a] = std::max(hi[a], r.Box[2 + a]);
+      }
+    }
+  }
+  // the entry faces in a grid of bins over the screen, bins about their size
+  const size_t ne = this->Entry.size();
+  double mean[2] = { 0, 0 };
+  for (const uint32_t f : this->Entry)
+  {
+    for (int a = 0; a < 2; ++a)
+    {
+      const double* box = this->Projected[f].Box;
+      mean[a] += std::min(box[2 + a] - box[a], hi[a] - lo[a]) / ne;
+    }
+  }
+  int G[2];
+  double scale[2];
+  for (int a = 0; a < 2; ++a)
+  {
+    const double extent = std::max(hi[a] - lo[a], 1e-300);
+    G[a] = static_cast<int>(std::clamp(extent / std::max(mean[a], 1e-300), 1.0, 1024.0));
+    scale[a] = G[a] / extent;
+  }
+  auto bins = [&](uint32_t f, int range[4]) {
+    const double* box = this->Projected[f].Box;
+    for (int a = 0; a < 2; ++a)
+    {
+      range[2 * a] = static_cast<int>(std::clamp((box[a] - lo[a]) * scale[a], 0.0, G[a] - 1.0));
+      range[2 * a + 1] =
+        static_cast<int>(std::clamp((box[2 + a] - lo[a]) * scale[a], 0.0, G[a] - 1.0));
+    }
+  };
+  this->BinStart.assign(static_cast<size_t>(G[0]) * G[1] + 1, 0);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (const uint32_t f : this->Entry)
+    {
+      int r[4];
+      bins(f, r);
+      const Flat& face = this->Projected[f];
+      for (int y = r[2]; y <= r[3]; ++y)
+      {
+        for (int x = r[0]; x <= r[1]; ++x)
+        {
+          if (pass == 0)
+          {
+            ++this->BinStart[y * G[0] + x + 1];
+          }
+          else
+          {
+            this->BinFaces[this->BinStart[y * G[0] + x]++] = { { static_cast<float>(face.Box[0]),
+              static_cast<float>(face.Box[1]), static_cast<float>(face.Box[2]),
+              static_cast<float>(face.Box[3]) }, static_cast<float>(face.Far), f };
+          }
+        }
+      }
+    }
+    if (pass == 0)
+    {
+      std::partial_sum(this->BinStart.begin(), this->BinStart.end(), this->BinStart.begin());
+      this->BinFaces.resize(this->BinStart.back());
+    }
+  }
+  // filled: bin b is BinFaces[BinStart[b - 1] .. BinStart[b]) (from 0 for b = 0)
+  // pairs: an exit face f of cell A, an entry face g of cell B behind it over their overlap
+  this->Stamp.assign(nf, UINT32_MAX);
+  this->Pairs.clear();
+  for (const uint32_t f : this->Exit)
+  {
+    int range[4];
+    bins(f, range);
+    const uint32_t cellF = this->BoundarySlots[f] / 4;
+    const float* gf = planes + 4 * this->BoundarySlots[f];
+    const Flat& rf = this->Projected[f];
+    double size = 0;
+    for (int j = 0; j < 3; ++j)
+    {
+      const Vec e = Sub(Corner(this->BoundaryCorners.data() + 9 * f, j),
+        Corner(this->BoundaryCorners.data() + 9 * f, (j + 1) % 3));
+      size = std::max(size, Dot(e, e));
+    }
+    const double tolerance = 1e-5 * std::sqrt(size); // coincident faces: B is behind
+    const float box[4] = { static_cast<float>(rf.Box[0]), static_cast<float>(rf.Box[1]),
+      static_cast<float>(rf.Box[2]), static_cast<float>(rf.Box[3]) };
+    const float near = static_cast<float>(rf.Near - tolerance);
+    for (int y = range[2]; y <= range[3]; ++y)
+    {
+      for (int x = range[0]; x <= range[1]; ++x)
+      {
+        const size_t bin = static_cast<size_t>(y) * G[0] + x;
+        for (uint32_t i = bin ? this->BinStart[bin - 1] : 0; i < this->BinStart[bin]; ++i)
+        {
+          const Binned& entry = this->BinFaces[i];
+          if (entry.Far < near || entry.Box[0] > box[2] || entry.Box[2] < box[0] ||
+            entry.Box[1] > box[3] || entry.Box[3] < box[1]) // wholly in front, or apart
+          {
+            continue;
+          }
+          const uint32_t g = entry.Face;
+          const uint32_t cellG = this->BoundarySlots[g] / 4;
+          if (this->Stamp[g] == f || cellG == cellF)
+          {
+            continue; // met in another bin, or the same cell
+          }
+          this->Stamp[g] = f;
+          const Flat& rg = this->Projected[g];
+          // behind, in front, or (neither's plane separates them) ask the
+          // overlap; the eye is on A's side of f, and outside B across g
+          const float* gg = planes + 4 * this->BoundarySlots[g];
+          const int gBehind = Sides(gf, 1.0, this->BoundaryCorners.data() + 9 * g);
+          const int fFront = gBehind ? 0 : -Sides(gg, -1.0, this->BoundaryCorners.data() + 9 * f);
+          if (gBehind < 0 || (!gBehind && fFront < 0) || !Overlaps(rf, rg))
+          {
+            continue; // in front, or apart, or touching along an edge
+          }
+          if (!gBehind && !fFront)
+          {
+            // where the ray through a point of the overlap meets each face's plane
+            double point[2];
+            if (!(Overlap(rf, rg, point) > 1e-9 * std::min(Area(rf), Area(rg))))
+            {
+              continue;
+            }
+            Vec origin = E, ray = D;
+            for (int c = 0; c < 3; ++c)
+            {
+              (perspective ? ray : origin)[c] += point[0] * U[c] + point[1] * V[c];
+            }
+            auto depth = [&](const float* h) {
+              return -(h[0] * origin[0] + h[1] * origin[1] + h[2] * origin[2] + h[3]) /
+                (h[0] * ray[0] + h[1] * ray[1] + h[2] * ray[2]);
+            };
+            if (depth(gg) < depth(gf) - tolerance)
+            {
+              continue;
+            }
+          }
+          this->Pairs.push_back(cellG);
+          this->Pairs.push_back(cellF);
+        }
+      }
+    }
+  }
+  // cell B before cell A: A waits for B
+  this->AfterStart.assign(n + 1, 0);
+  for (size_t i = 0; i < this->Pairs.size(); i += 2)
+  {
+    ++this->AfterStart[this->Pairs[i] + 1];
+    ++this->InDegree[this->Pairs[i + 1]];
+  }
+  std::partial_sum(this->AfterStart.begin(), this->AfterStart.end(), this->AfterStart.begin());
+  this->After.resize(this->Pairs.size() / 2);
+  for (size_t i = 0; i < this->Pairs.size(); i += 2)
+  {
+    this->After[this->AfterStart[this->Pairs[i]]++] = this->Pairs[i + 1];
+  }
+  for (size_t c = n; c > 0; --c)
+  {
+    this->AfterStart[c] = this->AfterStart[c - 1];
+  }
+  this->AfterStart[0] = 0;
 }
 }
 

@@ -49,11 +49,11 @@ public:
   /**
    * Visibility order constrained by face adjacency (MPVO, Williams 1992): a
    * cell is drawn only after every neighbour behind it, seen through the
-   * shared face. Among the cells free to go next, the farthest by centroid
-   * (Sort's order) goes first, which also orders disconnected parts of
-   * non-convex meshes by depth (as MPVONC does). Exact for convex meshes
-   * whose in-front relation is acyclic and whose cells do not overlap; cycles
-   * are broken in the centroid order. planes: 16 floats per
+   * shared face, and (SetBoundary, non-convex meshes) after every cell whose
+   * boundary face a ray re-enters the mesh through behind one it left
+   * through. Among the cells free to go next, the farthest by centroid (Sort's
+   * order) goes first. Exact where that relation is acyclic and cells do not
+   * overlap; cycles are broken in the centroid order. planes: 16 floats per
    * cell, the barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its
    * corners (face k is opposite corner k); neighbors: 4 per cell
    * (TetNeighbors). Returns the number of cycles that had to be broken.
@@ -62,12 +62,55 @@ public:
     size_t n, const double eye[3], const double direction[3], bool perspective,
     std::vector<uint32_t>& order);
 
+  /**
+   * Once per mesh, before SortTopological: the mesh's boundary faces (those
+   * whose neighbour is -1) and whether the boundary is convex (one closed
+   * surface, convex at every edge). Where it is not, a ray can leave the mesh
+   * and enter it again, and SortTopological then also orders the runs: for
+   * every face that rays leave a cell A through and face behind it that they
+   * enter a cell B through, overlapping on the screen, B is drawn before A
+   * (each frame, the faces binned on the screen; perspective: their parts in
+   * front of the eye). With the adjacency links that orders the cells along
+   * every ray, whatever the runs it makes through the mesh (XMPVO orders the
+   * boundary's fragments per pixel to the same end). points: xyz of each
+   * point, `stride` floats apart. Returns whether the boundary is convex.
+   */
+  bool SetBoundary(const float* points, size_t stride, const uint32_t* tets,
+    const int32_t* neighbors, size_t n);
+
   /// Bytes held by the sorter's work buffers.
   size_t MemoryBytes() const;
 
 private:
   void RadixSort(std::vector<uint32_t>& order);
+  void BoundaryPairs(const float* planes, size_t n, const double eye[3],
+    const double direction[3], bool perspective);
   std::vector<uint32_t> Priority, Rank, Heap;
+  // per mesh: boundary faces (4 * cell + face) and their corners (9 floats each)
+  std::vector<uint32_t> BoundarySlots;
+  std::vector<float> BoundaryCorners;
+  size_t BoundaryCells = 0; // the mesh SetBoundary saw, if its boundary is not convex
+  // per view: projected boundary faces, their bins, and the pairs' cells:
+  // cell c is drawn before After[AfterStart[c]..AfterStart[c + 1])
+  struct Flat // a face on the screen: up to 4 corners (perspective: its part in front of the eye)
+  {
+    double XY[8];
+    int Count;
+    double Box[4]; // x0, y0, x1, y1
+    double Near, Far; // its depths along the direction of view
+  };
+  static bool Overlaps(const Flat& a, const Flat& b);
+  static double Overlap(const Flat& a, const Flat& b, double point[2]);
+  static double Area(const Flat& a);
+  std::vector<Flat> Projected;
+  struct Binned
+  {
+    float Box[4]; // x0, y0, x1, y1 on the screen
+    float Far;    // the largest depth
+    uint32_t Face;
+  };
+  std::vector<Binned> BinFaces;
+  std::vector<uint32_t> Entry, Exit, BinStart, Stamp, Pairs, AfterStart, After;
   std::vector<int32_t> InDegree;
   std::vector<uint8_t> Behind; // per cell: bit k set if the neighbour across face k is in front
   std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;

@@ -341,9 +341,11 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
   }
   if (self->DepthSortMode == Mapper::TOPOLOGICAL)
   {
-    if (this->Neighbors.size() != this->Tets.size())
+    if (this->Neighbors.size() != this->Tets.size()) // once per mesh
     {
       ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors, this->Planes.data());
+      this->Sorter.SetBoundary(
+        this->Points.data(), 4, this->Tets.data(), this->Neighbors.data(), ncells);
     }
     self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Planes.data(),
       this->Neighbors.data(), this->Centroids.data(), ncells, eye, dir, perspective, this->Order));
