@@ -26,6 +26,10 @@ endforeach ()
 add_test(NAME BenchQuick COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Benchmarks/bench.py"
   --quick --no-scaling --frames 1 --out "${CMAKE_BINARY_DIR}/bench-quick")
 set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABELS "render;python;bench")
+# a thin shell folded onto itself, against the exact reference (one ctest per shell)
+foreach (case IN ITEMS U S U-inverted S-inverted)
+  ppi_add_python_test(TestFoldedShells.${case} TestFoldedShells.py ${case})
+endforeach ()
 ppi_add_python_test(TestFuzz TestFuzz.py 200)
 # more seeds: every pixel within 1/1024 must hold on any seed, not one
 foreach (seed IN ITEMS 99 31337)

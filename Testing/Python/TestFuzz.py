@@ -1,9 +1,12 @@
-"""Random scenes: COUNT random small Delaunay meshes with random transfer
-functions, cameras (some inside the mesh, some parallel), integration modes
-and attenuation conventions, one check per scene. Each render must report no error
-(the mapper reports any OpenGL error), give no NaN/Inf pixel, and agree with
-the exact reference in float within 1/1024 (Delaunay meshes, which the
-visibility orders sort exactly) on every pixel both cover. Ties are counted
+"""Random scenes: COUNT random small meshes with random transfer functions,
+cameras (some inside the mesh, some parallel), integration modes and
+attenuation conventions, one check per scene. Two cases in three are Delaunay
+meshes; one in six is a Delaunay mesh with a random 30% of its cells removed
+(holes, pockets, pieces: rays leave it and re-enter), one in six a small
+folded thin shell (ppi_scenes.folded_shell, U or S). Each render must report
+no error (the mapper reports any OpenGL error), give no NaN/Inf pixel, and
+agree with the exact reference in float within 1/1024 on every pixel both
+cover. Ties are counted
 instead, at most 1% of the covered pixels, 2 at least: pixels only one
 covers, and pixels over the bound where a cell's footprint edge passes within
 1/128 pixel of the centre (the rasteriser snaps vertices to 1/256 pixel, the
@@ -35,31 +38,40 @@ def near_footprint_edges(grid, cam, pixels):
     for (j, i), dist in zip(marked, S.footprint_edge_distance(grid, cam, W, H, marked) if marked else []):
         near[j, i] = dist < EDGE
     return near
-    m = cam.GetCompositeProjectionTransformMatrix(W / float(H), -1, 1)
-    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
-    pts = S.vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
-    h = np.c_[pts, np.ones(len(pts))] @ M.T
-    xy = (h[:, :2] / h[:, 3:4] + 1.0) * 0.5 * np.array([W, H]) - 0.5  # pixel centres at integers
-    cells = S.vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
-    edges = []
-    for tet in cells:
-        q = xy[tet]
-        for a in range(4):
-            for b in range(a + 1, 4):
-                # a hull edge: the other two corners lie on one side of it
-                e = q[b] - q[a]
-                side = [e[0] * (q[c][1] - q[a][1]) - e[1] * (q[c][0] - q[a][0]) for c in range(4) if c not in (a, b)]
-                if side[0] * side[1] >= 0:
-                    edges.append((q[a], q[b]))
-    for j, i in zip(*np.nonzero(pixels)):
-        p = np.array([i, j], float)
-        for a, b in edges:
-            e = b - a
-            t = np.clip(np.dot(p - a, e) / max(np.dot(e, e), 1e-300), 0.0, 1.0)
-            if np.linalg.norm(a + t * e - p) < EDGE:
-                near[j, i] = True
-                break
-    return near
+
+
+def holes(grid, seed):
+    """grid without a random 30% of its cells (at least one kept)."""
+    rng = np.random.default_rng([seed, 1])
+    kept = np.flatnonzero(rng.random(grid.GetNumberOfCells()) >= 0.3)
+    keep = vtk.vtkIdList()
+    for c in kept if len(kept) else [0]:
+        keep.InsertNextId(int(c))
+    extract = vtk.vtkExtractCells()
+    extract.SetInputData(grid)
+    extract.SetCellList(keep)
+    extract.Update()
+    out = vtk.vtkUnstructuredGrid()
+    out.DeepCopy(extract.GetOutput())
+    return out
+
+
+def folded(like, seed):
+    """A small folded shell, U or S, about as large as `like`."""
+    rng = np.random.default_rng([seed, 2])
+    shape = str(rng.choice(["U", "S"]))
+    bends = 1 if shape == "U" else 2
+    grid = S.folded_shell(shape, nu=int(rng.integers(12, 24)) * bends, nv=int(rng.integers(2, 6)),
+                          nw=int(rng.integers(1, 3)), gap=float(rng.uniform(0.005, 0.05)),
+                          width=float(rng.uniform(0.2, 1.0)), arm=float(rng.uniform(0.3, 1.0)),
+                          seed=int(rng.integers(1 << 30)))
+    b = like.GetBounds()
+    points = S.vtk_to_numpy(grid.GetPoints().GetData())
+    points *= (b[1] - b[0]) / max(np.ptp(points, axis=0).max(), 1e-30)
+    grid.GetPoints().Modified()
+    return grid
+
+
 errors = []
 mapper = S.vtkPartialPreIntegrationMapper()
 mapper.SetDepthSortMode(int(sys.argv[4]) if len(sys.argv) > 4 else 2)
@@ -80,6 +92,9 @@ for k in range(count) if only is None else [only]:
     rng = np.random.default_rng(seed * 1000 + k)
     grid = S.random_mesh(n_points=int(rng.integers(6, 40)), seed=int(rng.integers(1 << 30)),
                          scale=float(10 ** rng.uniform(-2, 2)))
+    kind = ("delaunay", "delaunay", "delaunay", "delaunay", "holes", "folded")[k % 6]
+    if kind != "delaunay":  # drawn apart: the Delaunay cases stay those of earlier runs
+        grid = holes(grid, seed * 1000 + k) if kind == "holes" else folded(grid, seed * 1000 + k)
     prop = vtk.vtkVolumeProperty()
     color = vtk.vtkColorTransferFunction()
     opacity = vtk.vtkPiecewiseFunction()
@@ -148,8 +163,8 @@ for k in range(count) if only is None else [only]:
             mapper.GetLastImage(window, arr)
             print("  sort mode %d error %.4g" % (other, float(np.abs(S.vtk_to_numpy(arr).reshape(H, W, 4) - exact).max())))
         mapper.SetDepthSortMode(sort_mode)
-    checks.check(not bad, "case %d: %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (
-        k, grid.GetNumberOfCells(), mode, conv, "parallel" if cam.GetParallelProjection() else "perspective",
+    checks.check(not bad, "case %d: %s, %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (
+        k, kind, grid.GetNumberOfCells(), mode, conv, "parallel" if cam.GetParallelProjection() else "perspective",
         ", camera inside" if inside else "", err, ties, len(errors) - before, finite))
 print("%d random scenes: worst error %.3g (bound %.3g)" % (count, worst, BOUND))
 sys.exit(checks.finish())

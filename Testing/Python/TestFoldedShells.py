@@ -1,0 +1,84 @@
+"""A thin shell crushed and folded onto itself (ppi_scenes.folded_shell: a
+slab two cells thick bent into a U or an S, a fifth of its thickness between
+the arms, irregular cells), three views, the default visibility order against
+the exact reference in float: every pixel both cover within 1/1024 except
+rasterisation ties (counted as TestFuzz counts them, at most 1% of the covered
+pixels). Rays leave the mesh and enter it again; face adjacency alone does
+not order their runs.
+
+CASE U-inverted / S-inverted: the same with 2% of the interior nodes pushed
+across the next layer, so that cells are inverted and overlap their
+neighbours. The reference composites each cell's segment whole, in the order
+the ray enters the cells, which no one order of whole cells need match for
+every ray: where cells overlap, the error must stay within the measured
+bound; where two overlapping cells are entered at the same point (a cell
+folded over its neighbour, entered through their shared face) the
+reference's order of the two is left to rounding, and those pixels (entry
+ties) have a bound of their own. Elsewhere every pixel within 1/1024; and,
+entry ties apart, the max and the rms error must not exceed the cell-centre
+order's.
+
+Usage: TestFoldedShells.py U|S|U-inverted|S-inverted [SORT MODE]
+(SORT MODE 0, 1, 2: centroid, power distance, topological; default: the mapper's)"""
+import sys
+
+import numpy as np
+
+import ppi_scenes as S
+from ppi_check import Checks
+
+case = sys.argv[1]
+shape, inverted = case.split("-")[0], case.endswith("-inverted")
+BOUND = 1 / 1024.0
+OVERLAP_BOUND = 2 / 1024.0  # measured worst 1.37/1024
+ENTRY_TIE_BOUND = 16 / 1024.0  # measured worst 13/1024
+W = H = 240
+VIEWS = [(0, 0, 1.3), (25, 35, 1.3), (80, 10, 1.2)]
+
+checks = Checks()
+check = checks.check
+grid = S.folded_shell(shape, nu=90, nv=16, nw=2, inverted=0.02 if inverted else 0.0)
+volumes = S.signed_volumes(grid)
+check(((volumes < 0).sum() > 0) == inverted,
+      "%s shell: %d tetrahedra, %d inverted" % (shape, grid.GetNumberOfCells(), (volumes < 0).sum()))
+mapper = S.vtkPartialPreIntegrationMapper()
+if len(sys.argv) > 2:
+    mapper.SetDepthSortMode(int(sys.argv[2]))
+centroid = S.vtkPartialPreIntegrationMapper()
+centroid.SetDepthSortModeToCentroid()
+centroid.SetInputData(grid)
+sc = S.Scene(grid, S.folded_property(), mapper, size=(W, H))
+for azimuth, elevation, dolly in VIEWS:
+    sc.volume.SetMapper(mapper)
+    sc.default_view(azimuth, elevation, dolly)
+    sc.window.Render()
+    image = sc.float_image()
+    exact = sc.exact()
+    overlap = S.overlap_pixels(grid, sc.camera, W, H, entry_ties=True) if inverted else None
+    e = S.compare_float(image, exact, grid, sc.camera, BOUND, overlap)
+    view = "view (%g, %g): " % (azimuth, elevation)
+    check(e["max"] <= BOUND and e["over"] == 0,
+          view + "every pixel within 1/1024 but ties: max %.3g/1024, %d over" % (1024 * e["max"], e["over"]))
+    check(e["ties"] <= 0.01 * e["covered"], view + "rasterisation ties %d of %d covered" % (e["ties"], e["covered"]))
+    print("   cycles broken: %d" % mapper.GetLastSortCycles())
+    if inverted:
+        tied = overlap[1] & (image[..., 3] > 0) & (exact[..., 3] > 0)
+        check(e["overlap_max"] <= OVERLAP_BOUND,
+              view + "where cells overlap (%d px), entry ties apart: max %.3g/1024 (bound %.3g/1024)" % (
+                  e["overlap_pixels"], 1024 * e["overlap_max"], 1024 * OVERLAP_BOUND))
+        sc.volume.SetMapper(centroid)
+        sc.mapper = centroid
+        sc.window.Render()
+        other = sc.float_image()
+        c = S.compare_float(other, exact, grid, sc.camera, BOUND, overlap)
+        sc.mapper = mapper
+        worst = [float(np.abs(a - exact).max(axis=2)[tied].max(initial=0)) for a in (image, other)]
+        check(worst[0] <= ENTRY_TIE_BOUND, view + "entry ties (%d px): max %.3g/1024 (bound %.3g/1024; "
+              "the cell-centre order's %.3g/1024)" % (tied.sum(), 1024 * worst[0], 1024 * ENTRY_TIE_BOUND,
+                                                     1024 * worst[1]))
+        rms = [float(np.sqrt(((a - exact)[~tied] ** 2).mean())) for a in (image, other)]
+        check(max(e["max"], e["overlap_max"]) <= max(c["max"], c["overlap_max"]) and rms[0] <= rms[1],
+              view + "entry ties apart: max %.3g/1024, rms %.3g/1024; the cell-centre order's %.3g/1024, %.3g/1024" % (
+                  1024 * max(e["max"], e["overlap_max"]), 1024 * rms[0], 1024 * max(c["max"], c["overlap_max"]),
+                  1024 * rms[1]))
+sys.exit(checks.finish())
