@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   auto t2 = std::chrono::steady_clock::now();
   // topological with no neighbours (pure heap cost)
   std::vector<int32_t> nb(4*n, -1); std::vector<float> planes(16*n, 0.f);
-  for (int r = 0; r < 5; ++r) s.SortTopological(planes.data(), nb.data(), c.data(), n, eye, dir, true, order);
+  for (int r = 0; r < 5; ++r) s.SortTopological(planes.data(), nb.data(), c.data(), sph.data(), n, eye, dir, true, order);
   auto t3 = std::chrono::steady_clock::now();
   auto ms = [](auto a, auto b){ return std::chrono::duration<double, std::milli>(b - a).count() / 5; };
   std::printf("%zu cells: centroid radix %.1f ms, power (2 radix) %.1f ms, topological (centroid, then the pass) %.1f ms\n", n, ms(t0,t1), ms(t1,t2), ms(t2,t3));
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   std::vector<int32_t> nbr;
   auto s0 = std::chrono::steady_clock::now();
   ppi::TetNeighbors(tets.data(), nt, nbr, pl.data());
-  const bool convex = s.SetBoundary(pts.data(), 4, tets.data(), nbr.data(), nt);
+  s.SetMesh(pts.data(), 4, tets.data(), sp.data(), nbr.data(), nt);
   auto s1 = std::chrono::steady_clock::now();
   double ceye[3] = { 0.3, 0.4, 3.0 }, cdir[3] = { -0.1, -0.13, -1.0 };
   size_t cycles = 0;
@@ -68,10 +68,10 @@ int main(int argc, char** argv) {
   auto s2 = std::chrono::steady_clock::now();
   for (int r = 0; r < reps; ++r) {
     ceye[0] = 0.3 + 1e-3 * r;
-    cycles += s.SortTopological(pl.data(), nbr.data(), cen.data(), nt, ceye, cdir, true, order);
+    cycles += s.SortTopological(pl.data(), nbr.data(), cen.data(), sp.data(), nt, ceye, cdir, true, order);
   }
   auto s3 = std::chrono::steady_clock::now();
-  std::printf("convex mesh, %zu cells: per mesh: neighbours and boundary %.1f ms (%s); per frame: default order (topological) %.1f ms, %zu cycles\n",
-    nt, std::chrono::duration<double, std::milli>(s1 - s0).count(), convex ? "convex" : "NOT CONVEX",
+  std::printf("convex mesh, %zu cells: per mesh: neighbours and SetMesh %.1f ms (%s, %s); per frame: default order (topological) %.1f ms, %zu cycles\n",
+    nt, std::chrono::duration<double, std::milli>(s1 - s0).count(), s.MeshConvex() ? "convex" : "NOT CONVEX", s.MeshDelaunay() ? "Delaunay" : "not Delaunay",
     std::chrono::duration<double, std::milli>(s3 - s2).count() / reps, cycles / reps);
 }

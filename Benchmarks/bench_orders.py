@@ -10,11 +10,12 @@ the pixels whose ray crosses overlapping cells (ppi_scenes.overlap_pixels),
 which the first row leaves out: max there but at entry ties (two overlapping
 cells entered at the same point, where the reference's order is left to
 rounding), rms there. Meshes: the folded shells (U, S, with and without
-inverted cells), the generated meshes and the real datasets.
+inverted cells), the generated meshes (random_mesh also with 30% and 70% of
+its cells removed at random) and the real datasets.
 
     . build/env.sh
     xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 Benchmarks/bench_orders.py \
-        [--size 256] [--only NAME,...] [--data DIR] [--json OUT.json]
+        [--size 256] [--only 'NAME;...'] [--data DIR] [--json OUT.json]
 """
 import argparse
 import json
@@ -46,6 +47,10 @@ def meshes(data):
                 [(30, 20, 1.1), (120, -30, 1.1), (250, 60, 1.1)]))
     out.append(("nonconvex_mesh", lambda: S.nonconvex_mesh(n_points=2000, seed=7), gen_prop,
                 [(60, 15, 1.1), (0, 0, 1.1), (150, 40, 1.1)]))
+    for fraction in (0.3, 0.7):
+        out.append(("random_mesh, %d%% of cells removed" % (100 * fraction),
+                    lambda f=fraction: S.without_cells(S.random_mesh(n_points=2000, seed=7), f), gen_prop,
+                    [(30, 20, 1.1), (120, -30, 1.1), (250, 60, 1.1)]))
     if not os.path.isdir(data):
         print("no data directory %s: real datasets skipped" % data)
         return out
@@ -83,11 +88,14 @@ def measure(name, grid, prop, views, size, inverted=False):
             e = S.compare_float(sc.float_image(), exact, grid, sc.camera, overlap=overlap)
             ours.ProfileFramesOn()
             sorts = []
+            view_camera = vtk.vtkCamera()
+            view_camera.DeepCopy(sc.camera)
             for k in range(3):  # a new view each time: sorted again
                 sc.camera.Azimuth(1e-4 if k % 2 == 0 else -1e-4)
                 sc.window.Render()
                 sorts.append(ours.GetLastFrameProfile()[1])
             ours.ProfileFramesOff()
+            sc.camera.DeepCopy(view_camera)  # the next order sees the exact image's view
             rows.append({"mesh": name, "view": v, "order": oname, "float_max": e["max"], "rms": e["rms"],
                          "over": e["over"], "ties": e["ties"], "cycles": cycles, "sort_s": float(np.median(sorts)),
                          "overlap_max": e.get("overlap_max"), "overlap_rms": e.get("overlap_rms"),
@@ -129,11 +137,11 @@ def table(rows):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size", type=int, default=256)
-    ap.add_argument("--only", default="")
+    ap.add_argument("--only", default="", help="mesh names, separated by ';'")
     ap.add_argument("--data", default=B.DEFAULT_DATA)
     ap.add_argument("--json", default="")
     args = ap.parse_args()
-    only = [s for s in args.only.split(",") if s]
+    only = [s for s in args.only.split(";") if s]
     rows = []
     for name, build, make_prop, views in meshes(args.data):
         if only and name not in only:

@@ -182,11 +182,18 @@ void TetNeighbors(
 }
 
 size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbors,
-  const float* centroids, size_t n, const double eye[3], const double direction[3],
-  bool perspective, std::vector<uint32_t>& order)
+  const float* centroids, const double* spheres, size_t n, const double eye[3],
+  const double direction[3], bool perspective, std::vector<uint32_t>& order)
 {
   std::vector<uint32_t>& priority = this->Priority;
-  this->Sort(centroids, n, eye, direction, perspective, priority);
+  if (this->Delaunay && this->MeshCells == n)
+  {
+    this->SortPower(spheres, centroids, n, eye, direction, perspective, priority);
+  }
+  else
+  {
+    this->Sort(centroids, n, eye, direction, perspective, priority);
+  }
   this->Rank.resize(n);
   for (size_t r = 0; r < n; ++r)
   {
@@ -216,11 +223,8 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
     }
   }
   // boundary faces rays leave through before those behind them they re-enter through
-  const bool pairs = this->BoundaryCells == n && n > 0;
-  if (pairs)
-  {
+  const bool pairs = this->BoundaryCells == n && n > 0 &&
     this->BoundaryPairs(planes, n, eye, direction, perspective);
-  }
   // Kahn's algorithm, the free cell first in priority order first. Free cells
   // ahead of the scan position are only flagged (the scan finds them); a heap
   // holds just those freed behind it. When the priority order is nearly
@@ -303,6 +307,11 @@ namespace ppi
 {
 namespace
 {
+// The candidate face pairs per cell (binned together on the screen) beyond
+// which a frame gives the boundary pairs up: the folded S shell has 25, the
+// Blunt Fin 5, a Delaunay mesh with 70% of its cells removed at random 1300.
+constexpr size_t PairBudget = 64;
+
 using Vec = std::array<double, 3>;
 Vec Sub(const Vec& a, const Vec& b)
 {
@@ -452,9 +461,39 @@ bool DepthSorter::Overlaps(const Flat& a, const Flat& b)
   return true;
 }
 
-bool DepthSorter::SetBoundary(const float* points, size_t stride, const uint32_t* tets,
-  const int32_t* neighbors, size_t n)
+void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* tets,
+  const double* spheres, const int32_t* neighbors, size_t n)
 {
+  // Delaunay: across each face link, the far corner outside the cell's circumsphere
+  this->MeshCells = n;
+  this->Delaunay = true;
+  for (size_t c = 0; c < n && this->Delaunay; ++c)
+  {
+    for (int k = 0; k < 4 && this->Delaunay; ++k)
+    {
+      const int32_t nb = neighbors[4 * c + k];
+      this->Delaunay = nb != -2; // an inverted cell
+      if (nb < 0 || static_cast<size_t>(nb) < c)
+      {
+        continue;
+      }
+      uint32_t far = tets[4 * nb];
+      for (int j = 0; j < 4; ++j)
+      {
+        const uint32_t v = tets[4 * nb + j];
+        if (v != tets[4 * c + (k + 1) % 4] && v != tets[4 * c + (k + 2) % 4] &&
+          v != tets[4 * c + (k + 3) % 4])
+        {
+          far = v;
+        }
+      }
+      const float* q = points + stride * far;
+      const double* sphere = spheres + 4 * c;
+      const Vec x = { q[0], q[1], q[2] }, centre = { sphere[0], sphere[1], sphere[2] };
+      const double power = Dot(x, x) - 2 * Dot(x, centre) + sphere[3]; // |x - c|^2 - r^2
+      this->Delaunay = power >= -1e-5 * (Dot(centre, centre) - sphere[3]);
+    }
+  }
   this->BoundarySlots.clear();
   this->BoundaryCorners.clear();
   // edges of the boundary faces: (smaller id, larger id, face, opposite corner)
@@ -532,10 +571,9 @@ bool DepthSorter::SetBoundary(const float* points, size_t stride, const uint32_t
   }
   this->BoundarySlots.shrink_to_fit();
   this->BoundaryCorners.shrink_to_fit();
-  return convex;
 }
 
-void DepthSorter::BoundaryPairs(const float* planes, size_t n, const double eye[3],
+bool DepthSorter::BoundaryPairs(const float* planes, size_t n, const double eye[3],
   const double direction[3], bool perspective)
 {
   // screen axes U, V across the direction of view D; depth z along D
@@ -681,11 +719,38 @@ void DepthSorter::BoundaryPairs(const float* planes, size_t n, const double eye[
     }
     if (pass == 0)
     {
+      // the work: every entry face in the bins of every exit face; too much
+      // (faces overlapping deep on the screen, as in a mesh riddled with
+      // holes): no pairs this frame
+      size_t work = 0;
+      for (const uint32_t f : this->Exit)
+      {
+        int r[4];
+        bins(f, r);
+        for (int y = r[2]; y <= r[3]; ++y)
+        {
+          for (int x = r[0]; x <= r[1]; ++x)
+          {
+            work += this->BinStart[y * G[0] + x + 1];
+          }
+        }
+      }
+      if (work > PairBudget * n)
+      {
+        return false;
+      }
       std::partial_sum(this->BinStart.begin(), this->BinStart.end(), this->BinStart.begin());
       this->BinFaces.resize(this->BinStart.back());
     }
   }
-  // filled: bin b is BinFaces[BinStart[b - 1] .. BinStart[b]) (from 0 for b = 0)
+  // filled: bin b is BinFaces[BinStart[b - 1] .. BinStart[b]) (from 0 for b = 0),
+  // each farthest first
+  for (size_t b = 0; b + 1 < this->BinStart.size(); ++b)
+  {
+    std::sort(this->BinFaces.begin() + (b ? this->BinStart[b - 1] : 0),
+      this->BinFaces.begin() + this->BinStart[b],
+      [](const Binned& p, const Binned& q) { return p.Far > q.Far; });
+  }
   // pairs: an exit face f of cell A, an entry face g of cell B behind it over their overlap
   this->Stamp.assign(nf, UINT32_MAX);
   this->Pairs.clear();
@@ -715,10 +780,14 @@ void DepthSorter::BoundaryPairs(const float* planes, size_t n, const double eye[
         for (uint32_t i = bin ? this->BinStart[bin - 1] : 0; i < this->BinStart[bin]; ++i)
         {
           const Binned& entry = this->BinFaces[i];
-          if (entry.Far < near || entry.Box[0] > box[2] || entry.Box[2] < box[0] ||
-            entry.Box[1] > box[3] || entry.Box[3] < box[1]) // wholly in front, or apart
+          if (entry.Far < near)
           {
-            continue;
+            break; // it and those after it wholly in front
+          }
+          if (entry.Box[0] > box[2] || entry.Box[2] < box[0] || entry.Box[1] > box[3] ||
+            entry.Box[3] < box[1])
+          {
+            continue; // apart
           }
           const uint32_t g = entry.Face;
           const uint32_t cellG = this->BoundarySlots[g] / 4;
@@ -783,6 +852,7 @@ void DepthSorter::BoundaryPairs(const float* planes, size_t n, const double eye[
     this->AfterStart[c] = this->AfterStart[c - 1];
   }
   this->AfterStart[0] = 0;
+  return true;
 }
 }
 

@@ -49,47 +49,61 @@ public:
   /**
    * Visibility order constrained by face adjacency (MPVO, Williams 1992): a
    * cell is drawn only after every neighbour behind it, seen through the
-   * shared face, and (SetBoundary, non-convex meshes) after every cell whose
+   * shared face, and (non-convex meshes, see SetMesh) after every cell whose
    * boundary face a ray re-enters the mesh through behind one it left
-   * through. Among the cells free to go next, the farthest by centroid (Sort's
-   * order) goes first. Exact where that relation is acyclic and cells do not
-   * overlap; cycles are broken in the centroid order. planes: 16 floats per
-   * cell, the barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its
-   * corners (face k is opposite corner k); neighbors: 4 per cell
-   * (TetNeighbors). Returns the number of cycles that had to be broken.
+   * through. Among the cells free to go next, the first in the priority order
+   * goes first: SortPower's on a Delaunay mesh (a correct visibility order of
+   * its own, so also where nothing else decides), Sort's (centroids)
+   * otherwise. Exact where that relation is acyclic and cells do not overlap;
+   * cycles are broken in priority order. planes: 16 floats per cell, the
+   * barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face
+   * k is opposite corner k); neighbors: 4 per cell (TetNeighbors); centroids
+   * and spheres as Sort and SortPower take them. Returns the number of cycles
+   * that had to be broken.
    */
   size_t SortTopological(const float* planes, const int32_t* neighbors, const float* centroids,
-    size_t n, const double eye[3], const double direction[3], bool perspective,
-    std::vector<uint32_t>& order);
+    const double* spheres, size_t n, const double eye[3], const double direction[3],
+    bool perspective, std::vector<uint32_t>& order);
 
   /**
-   * Once per mesh, before SortTopological: the mesh's boundary faces (those
-   * whose neighbour is -1) and whether the boundary is convex (one closed
-   * surface, convex at every edge). Where it is not, a ray can leave the mesh
-   * and enter it again, and SortTopological then also orders the runs: for
-   * every face that rays leave a cell A through and face behind it that they
-   * enter a cell B through, overlapping on the screen, B is drawn before A
-   * (each frame, the faces binned on the screen; perspective: their parts in
-   * front of the eye). With the adjacency links that orders the cells along
-   * every ray, whatever the runs it makes through the mesh (XMPVO orders the
-   * boundary's fragments per pixel to the same end). points: xyz of each
-   * point, `stride` floats apart. Returns whether the boundary is convex.
+   * Once per mesh, before SortTopological (neighbors from TetNeighbors with
+   * planes; points: xyz of each point, `stride` floats apart):
+   * - whether the mesh is Delaunay (every face link locally Delaunay, within
+   *   1e-5 of the circumradius squared, and no cell inverted): its priority
+   *   is then the power distance, otherwise the centroid's distance;
+   * - the boundary faces (those whose neighbour is -1) and whether the
+   *   boundary is convex (one closed surface, convex at every edge). Where it
+   *   is not, a ray can leave the mesh and enter it again, and SortTopological
+   *   also orders the runs: for every face that rays leave a cell A through
+   *   and face behind it that they enter a cell B through, overlapping on the
+   *   screen, B is drawn before A (each frame, the faces binned on the
+   *   screen; perspective: their parts in front of the eye). With the
+   *   adjacency links that orders the cells along every ray, whatever the
+   *   runs it makes through the mesh (XMPVO orders the boundary's fragments
+   *   per pixel to the same end). A frame whose boundary faces overlap too
+   *   deep on the screen (more than 64 candidate pairs per cell: a mesh
+   *   riddled with holes) is ordered without.
    */
-  bool SetBoundary(const float* points, size_t stride, const uint32_t* tets,
+  void SetMesh(const float* points, size_t stride, const uint32_t* tets, const double* spheres,
     const int32_t* neighbors, size_t n);
+  /// What SetMesh found.
+  bool MeshConvex() const { return this->BoundaryCells == 0; }
+  bool MeshDelaunay() const { return this->Delaunay; }
 
   /// Bytes held by the sorter's work buffers.
   size_t MemoryBytes() const;
 
 private:
   void RadixSort(std::vector<uint32_t>& order);
-  void BoundaryPairs(const float* planes, size_t n, const double eye[3],
+  bool BoundaryPairs(const float* planes, size_t n, const double eye[3],
     const double direction[3], bool perspective);
   std::vector<uint32_t> Priority, Rank, Heap;
   // per mesh: boundary faces (4 * cell + face) and their corners (9 floats each)
   std::vector<uint32_t> BoundarySlots;
   std::vector<float> BoundaryCorners;
-  size_t BoundaryCells = 0; // the mesh SetBoundary saw, if its boundary is not convex
+  size_t BoundaryCells = 0; // the mesh SetMesh saw, if its boundary is not convex
+  size_t MeshCells = 0;     // the mesh SetMesh saw
+  bool Delaunay = false;
   // per view: projected boundary faces, their bins, and the pairs' cells:
   // cell c is drawn before After[AfterStart[c]..AfterStart[c + 1])
   struct Flat // a face on the screen: up to 4 corners (perspective: its part in front of the eye)

@@ -344,11 +344,12 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
     if (this->Neighbors.size() != this->Tets.size()) // once per mesh
     {
       ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors, this->Planes.data());
-      this->Sorter.SetBoundary(
-        this->Points.data(), 4, this->Tets.data(), this->Neighbors.data(), ncells);
+      this->Sorter.SetMesh(this->Points.data(), 4, this->Tets.data(), this->Spheres.data(),
+        this->Neighbors.data(), ncells);
     }
-    self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Planes.data(),
-      this->Neighbors.data(), this->Centroids.data(), ncells, eye, dir, perspective, this->Order));
+    self->LastSortCycles = static_cast<vtkIdType>(
+      this->Sorter.SortTopological(this->Planes.data(), this->Neighbors.data(),
+        this->Centroids.data(), this->Spheres.data(), ncells, eye, dir, perspective, this->Order));
   }
   else if (self->DepthSortMode == Mapper::POWER_DISTANCE)
   {

@@ -40,22 +40,6 @@ def near_footprint_edges(grid, cam, pixels):
     return near
 
 
-def holes(grid, seed):
-    """grid without a random 30% of its cells (at least one kept)."""
-    rng = np.random.default_rng([seed, 1])
-    kept = np.flatnonzero(rng.random(grid.GetNumberOfCells()) >= 0.3)
-    keep = vtk.vtkIdList()
-    for c in kept if len(kept) else [0]:
-        keep.InsertNextId(int(c))
-    extract = vtk.vtkExtractCells()
-    extract.SetInputData(grid)
-    extract.SetCellList(keep)
-    extract.Update()
-    out = vtk.vtkUnstructuredGrid()
-    out.DeepCopy(extract.GetOutput())
-    return out
-
-
 def folded(like, seed):
     """A small folded shell, U or S, about as large as `like`."""
     rng = np.random.default_rng([seed, 2])
@@ -94,7 +78,7 @@ for k in range(count) if only is None else [only]:
                          scale=float(10 ** rng.uniform(-2, 2)))
     kind = ("delaunay", "delaunay", "delaunay", "delaunay", "holes", "folded")[k % 6]
     if kind != "delaunay":  # drawn apart: the Delaunay cases stay those of earlier runs
-        grid = holes(grid, seed * 1000 + k) if kind == "holes" else folded(grid, seed * 1000 + k)
+        grid = S.without_cells(grid, 0.3, [seed * 1000 + k, 1]) if kind == "holes" else folded(grid, seed * 1000 + k)
     prop = vtk.vtkVolumeProperty()
     color = vtk.vtkColorTransferFunction()
     opacity = vtk.vtkPiecewiseFunction()

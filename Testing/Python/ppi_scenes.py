@@ -258,6 +258,23 @@ def nonconvex_mesh(n_points=2000, seed=7):
     return out
 
 
+def without_cells(grid, fraction, seed=1):
+    """grid without a random `fraction` of its cells (one kept at least): holes,
+    pockets and loose pieces, rays leaving and entering it again and again."""
+    rng = np.random.default_rng(seed)
+    kept = np.flatnonzero(rng.random(grid.GetNumberOfCells()) >= fraction)
+    keep = vtk.vtkIdList()
+    for c in kept if len(kept) else [0]:
+        keep.InsertNextId(int(c))
+    extract = vtk.vtkExtractCells()
+    extract.SetInputData(grid)
+    extract.SetCellList(keep)
+    extract.Update()
+    out = vtk.vtkUnstructuredGrid()
+    out.DeepCopy(extract.GetOutput())
+    return out
+
+
 def footprint_edge_distance(grid, camera, width, height, pixels):
     """For each (row, column) in `pixels`: the distance in pixels from the pixel
     centre to the nearest edge of some cell's projected footprint (the 2-D
