@@ -186,7 +186,7 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   const double direction[3], bool perspective, std::vector<uint32_t>& order)
 {
   std::vector<uint32_t>& priority = this->Priority;
-  if (this->Delaunay && this->MeshCells == n)
+  if (this->Delaunay && this->MeshCells == n && this->BoundaryCells == n)
   {
     this->SortPower(spheres, centroids, n, eye, direction, perspective, priority);
   }
@@ -289,8 +289,7 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
         }
       }
     }
-    for (uint32_t e = pairs ? this->AfterStart[c] : 0, end = pairs ? this->AfterStart[c + 1] : 0;
-         e < end; ++e)
+    for (uint32_t e = pairs ? this->AfterStart[c] : 0; pairs && e < this->AfterStart[c + 1]; ++e)
     {
       const uint32_t a = this->After[e];
       if (this->InDegree[a] > 0 && --this->InDegree[a] == 0)

@@ -52,10 +52,10 @@ public:
    * shared face, and (non-convex meshes, see SetMesh) after every cell whose
    * boundary face a ray re-enters the mesh through behind one it left
    * through. Among the cells free to go next, the first in the priority order
-   * goes first: SortPower's on a Delaunay mesh (a correct visibility order of
-   * its own, so also where nothing else decides), Sort's (centroids)
-   * otherwise. Exact where that relation is acyclic and cells do not overlap;
-   * cycles are broken in priority order. planes: 16 floats per cell, the
+   * goes first: SortPower's on a non-convex Delaunay mesh (a correct
+   * visibility order of its own, so right also where nothing else decides),
+   * Sort's (centroids) otherwise. Exact where that relation is acyclic and
+   * cells do not overlap; cycles are broken in priority order. planes: 16 floats per cell, the
    * barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face
    * k is opposite corner k); neighbors: 4 per cell (TetNeighbors); centroids
    * and spheres as Sort and SortPower take them. Returns the number of cycles
@@ -69,8 +69,9 @@ public:
    * Once per mesh, before SortTopological (neighbors from TetNeighbors with
    * planes; points: xyz of each point, `stride` floats apart):
    * - whether the mesh is Delaunay (every face link locally Delaunay, within
-   *   1e-5 of the circumradius squared, and no cell inverted): its priority
-   *   is then the power distance, otherwise the centroid's distance;
+   *   1e-5 of the circumradius squared, and no cell inverted): if it is and
+   *   is not convex, its priority is the power distance, otherwise the
+   *   centroid's distance (on a convex mesh adjacency decides all but cycles);
    * - the boundary faces (those whose neighbour is -1) and whether the
    *   boundary is convex (one closed surface, convex at every edge). Where it
    *   is not, a ray can leave the mesh and enter it again, and SortTopological
