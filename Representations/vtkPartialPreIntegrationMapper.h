@@ -59,7 +59,7 @@ public:
   {
     CENTROID = 0,       ///< distance of the cell centre (VTK's vtkCellCenterDepthSort)
     POWER_DISTANCE = 1, ///< power distance of the circumsphere: exact for Delaunay meshes
-    TOPOLOGICAL = 2,    ///< face adjacency (MPVO), power distance between: exact for convex meshes
+    TOPOLOGICAL = 2,    ///< face adjacency (MPVO) and boundary faces: exact unless cells overlap
   };
 
   enum AttenuationConventions
@@ -108,10 +108,13 @@ public:
    * for Delaunay meshes (Edelsbrunner 1989) that also accounts for cell size;
    * CENTROID sorts by the distance of the cell centre, as VTK does.
    * TOPOLOGICAL draws a cell only after every neighbour behind it through a
-   * shared face (MPVO, Williams 1992), taking the power-distance order where
-   * adjacency says nothing (ties, disconnected or non-convex parts): exact for
-   * convex meshes with an acyclic order, Delaunay with cospherical cells
-   * included; it costs a heap-ordered pass per frame (n log n).
+   * shared face (MPVO, Williams 1992) and, on a non-convex mesh, after every
+   * cell whose boundary face a ray re-enters the mesh through behind one it
+   * left through; the centroid order (power distance on non-convex Delaunay
+   * meshes) decides the rest: exact for any mesh with an acyclic order whose
+   * cells do not overlap (inverted cells), convex or not; it costs a
+   * heap-ordered pass per frame (n log n), and on a non-convex mesh the
+   * pairing of its boundary faces (docs/visibility-order.md).
    */
   vtkSetClampMacro(DepthSortMode, int, CENTROID, TOPOLOGICAL);
   vtkGetMacro(DepthSortMode, int);
