@@ -13,9 +13,15 @@
 
 namespace ppi
 {
-/// The cell across each face (face k opposite corner k) of each tetrahedron,
-/// -1 on the boundary (or where more than two cells share a face).
-void TetNeighbors(const uint32_t* tets, size_t n, std::vector<int32_t>& neighbors);
+/**
+ * The cell across each face (face k opposite corner k) of each tetrahedron,
+ * -1 on the boundary (or where more than two cells share a face). With
+ * planes (16 floats per cell, the barycentric half-spaces): -2 where the two
+ * cells lie on the same side of their shared face (one is inverted: they
+ * overlap, and the face says nothing of their order).
+ */
+void TetNeighbors(
+  const uint32_t* tets, size_t n, std::vector<int32_t>& neighbors, const float* planes = nullptr);
 
 class DepthSorter
 {
@@ -43,25 +49,83 @@ public:
   /**
    * Visibility order constrained by face adjacency (MPVO, Williams 1992): a
    * cell is drawn only after every neighbour behind it, seen through the
-   * shared face; among the cells free to go next, the one first in `priority`
-   * (a back-to-front depth order, e.g. SortPower's) goes first, which also
-   * orders disconnected parts of non-convex meshes by depth (as MPVONC does).
-   * Exact for convex meshes whose in-front relation is acyclic; cycles are
-   * broken in priority order. planes: 16 floats per cell, the barycentric
-   * half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face k is opposite
-   * corner k); neighbors: 4 per cell (TetNeighbors). Returns the number of
-   * cycles that had to be broken.
+   * shared face, and (non-convex meshes, see SetMesh) after every cell whose
+   * boundary face a ray re-enters the mesh through behind one it left
+   * through. Among the cells free to go next, the first in the priority order
+   * goes first: SortPower's on a non-convex Delaunay mesh (a correct
+   * visibility order of its own, so right also where nothing else decides),
+   * Sort's (centroids) otherwise. Exact where that relation is acyclic and
+   * cells do not overlap; cycles are broken in priority order. planes: 16 floats per cell, the
+   * barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face
+   * k is opposite corner k); neighbors: 4 per cell (TetNeighbors); centroids
+   * and spheres as Sort and SortPower take them. Returns the number of cycles
+   * that had to be broken.
    */
-  size_t SortTopological(const float* planes, const int32_t* neighbors, size_t n,
-    const double eye[3], const double direction[3], bool perspective,
-    const std::vector<uint32_t>& priority, std::vector<uint32_t>& order);
+  size_t SortTopological(const float* planes, const int32_t* neighbors, const float* centroids,
+    const double* spheres, size_t n, const double eye[3], const double direction[3],
+    bool perspective, std::vector<uint32_t>& order);
+
+  /**
+   * Once per mesh, before SortTopological (neighbors from TetNeighbors with
+   * planes; points: xyz of each point, `stride` floats apart):
+   * - whether the mesh is Delaunay (every face link locally Delaunay, within
+   *   1e-5 of the circumradius squared, and no cell inverted): if it is and
+   *   is not convex, its priority is the power distance, otherwise the
+   *   centroid's distance (on a convex mesh adjacency decides all but cycles);
+   * - the boundary faces (those whose neighbour is -1) and whether the
+   *   boundary is convex (one closed surface, convex at every edge). Where it
+   *   is not, a ray can leave the mesh and enter it again, and SortTopological
+   *   also orders the runs: for every face that rays leave a cell A through
+   *   and face behind it that they enter a cell B through, overlapping on the
+   *   screen, B is drawn before A (each frame, the faces binned on the
+   *   screen; perspective: their parts in front of the eye). With the
+   *   adjacency links that orders the cells along every ray, whatever the
+   *   runs it makes through the mesh (XMPVO orders the boundary's fragments
+   *   per pixel to the same end). A frame whose boundary faces overlap too
+   *   deep on the screen (more than 64 candidate pairs per cell: a mesh
+   *   riddled with holes) is ordered without.
+   */
+  void SetMesh(const float* points, size_t stride, const uint32_t* tets, const double* spheres,
+    const int32_t* neighbors, size_t n);
+  /// What SetMesh found.
+  bool MeshConvex() const { return this->BoundaryCells == 0; }
+  bool MeshDelaunay() const { return this->Delaunay; }
 
   /// Bytes held by the sorter's work buffers.
   size_t MemoryBytes() const;
 
 private:
   void RadixSort(std::vector<uint32_t>& order);
-  std::vector<uint32_t> Rank, Heap;
+  bool BoundaryPairs(const float* planes, size_t n, const double eye[3], const double direction[3],
+    bool perspective);
+  std::vector<uint32_t> Priority, Rank, Heap;
+  // per mesh: boundary faces (4 * cell + face) and their corners (9 floats each)
+  std::vector<uint32_t> BoundarySlots;
+  std::vector<float> BoundaryCorners;
+  size_t BoundaryCells = 0; // the mesh SetMesh saw, if its boundary is not convex
+  size_t MeshCells = 0;     // the mesh SetMesh saw
+  bool Delaunay = false;
+  // per view: projected boundary faces, their bins, and the pairs' cells:
+  // cell c is drawn before After[AfterStart[c]..AfterStart[c + 1])
+  struct Flat // a face on the screen: up to 4 corners (perspective: its part in front of the eye)
+  {
+    double XY[8];
+    int Count;
+    double Box[4];    // x0, y0, x1, y1
+    double Near, Far; // its depths along the direction of view
+  };
+  static bool Overlaps(const Flat& a, const Flat& b);
+  static double Overlap(const Flat& a, const Flat& b, double point[2]);
+  static double Area(const Flat& a);
+  std::vector<Flat> Projected;
+  struct Binned
+  {
+    float Box[4]; // x0, y0, x1, y1 on the screen
+    float Far;    // the largest depth
+    uint32_t Face;
+  };
+  std::vector<Binned> BinFaces;
+  std::vector<uint32_t> Entry, Exit, BinStart, Stamp, Pairs, AfterStart, After;
   std::vector<int32_t> InDegree;
   std::vector<uint8_t> Behind; // per cell: bit k set if the neighbour across face k is in front
   std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;

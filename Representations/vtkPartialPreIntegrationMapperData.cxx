@@ -432,14 +432,15 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
   }
   if (self->DepthSortMode == Mapper::TOPOLOGICAL)
   {
-    if (this->Neighbors.size() != this->Tets.size())
+    if (this->Neighbors.size() != this->Tets.size()) // once per mesh
     {
-      ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors);
+      ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors, this->Planes.data());
+      this->Sorter.SetMesh(this->Points.data(), 4, this->Tets.data(), this->Spheres.data(),
+        this->Neighbors.data(), ncells);
     }
-    this->Sorter.SortPower(this->Spheres.data(), this->Centroids.data(), ncells, eye, dir,
-      perspective, this->PowerOrder);
-    self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Planes.data(),
-      this->Neighbors.data(), ncells, eye, dir, perspective, this->PowerOrder, this->Order));
+    self->LastSortCycles = static_cast<vtkIdType>(
+      this->Sorter.SortTopological(this->Planes.data(), this->Neighbors.data(),
+        this->Centroids.data(), this->Spheres.data(), ncells, eye, dir, perspective, this->Order));
   }
   else if (self->DepthSortMode == Mapper::POWER_DISTANCE)
   {

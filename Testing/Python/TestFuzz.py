@@ -1,13 +1,16 @@
-"""Random scenes: COUNT random small Delaunay meshes with random transfer
-functions, cameras (some inside the mesh, some parallel), integration modes
-and attenuation conventions, one check per scene. Each render must report no error
-(the mapper reports any OpenGL error), give no NaN/Inf pixel, and agree with
-the exact reference in float within 1/1024 (Delaunay meshes, which the
-visibility orders sort exactly) on every pixel both cover. Pixels only one
-covers are ties (a ray that grazes a cell within float precision), counted:
-at most 1% of the covered pixels, 2 at least. Which rays meet a cell is the
-fragment shader's exact test, not the rasteriser's (each footprint is drawn
-slightly enlarged), so no pixel near a footprint edge is excused.
+"""Random scenes: COUNT random small meshes with random transfer functions,
+cameras (some inside the mesh, some parallel), integration modes and
+attenuation conventions, one check per scene. Two cases in three are Delaunay
+meshes; one in six is a Delaunay mesh with a random 30% of its cells removed
+(holes, pockets, pieces: rays leave it and re-enter), one in six a small
+folded thin shell (ppi_scenes.folded_shell, U or S). Each render must report
+no error (the mapper reports any OpenGL error), give no NaN/Inf pixel, and
+agree with the exact reference in float within 1/1024 on every pixel both
+cover. Pixels only one covers are ties (a ray that grazes a cell within float
+precision), counted: at most 1% of the covered pixels, 2 at least. Which rays
+meet a cell is the fragment shader's exact test, not the rasteriser's (each
+footprint is drawn slightly enlarged), so no pixel near a footprint edge is
+excused.
 Usage: TestFuzz.py [COUNT] [SEED] [CASE] [SORT MODE, default 2 = topological]
 (CASE: rerun that case alone and print its worst pixels and each sort mode's error)"""
 import sys
@@ -23,6 +26,23 @@ seed = int(sys.argv[2]) if len(sys.argv) > 2 else 2026
 only = int(sys.argv[3]) if len(sys.argv) > 3 and sys.argv[3] != "all" else None  # rerun one case
 W = H = 40
 BOUND = 1 / 1024.0  # float, every pixel both cover
+
+
+def folded(like, seed):
+    """A small folded shell, U or S, about as large as `like`."""
+    rng = np.random.default_rng([seed, 2])
+    shape = str(rng.choice(["U", "S"]))
+    bends = 1 if shape == "U" else 2
+    grid = S.folded_shell(shape, nu=int(rng.integers(12, 24)) * bends, nv=int(rng.integers(2, 6)),
+                          nw=int(rng.integers(1, 3)), gap=float(rng.uniform(0.005, 0.05)),
+                          width=float(rng.uniform(0.2, 1.0)), arm=float(rng.uniform(0.3, 1.0)),
+                          seed=int(rng.integers(1 << 30)))
+    b = like.GetBounds()
+    points = S.vtk_to_numpy(grid.GetPoints().GetData())
+    points *= (b[1] - b[0]) / max(np.ptp(points, axis=0).max(), 1e-30)
+    grid.GetPoints().Modified()
+    return grid
+
 
 errors = []
 mapper = S.vtkPartialPreIntegrationMapper()
@@ -45,6 +65,9 @@ for k in range(count) if only is None else [only]:
     rng = np.random.default_rng(seed * 1000 + k)
     grid = S.random_mesh(n_points=int(rng.integers(6, 40)), seed=int(rng.integers(1 << 30)),
                          scale=float(10 ** rng.uniform(-2, 2)))
+    kind = ("delaunay", "delaunay", "delaunay", "delaunay", "holes", "folded")[k % 6]
+    if kind != "delaunay":  # drawn apart: the Delaunay cases stay those of earlier runs
+        grid = S.without_cells(grid, 0.3, [seed * 1000 + k, 1]) if kind == "holes" else folded(grid, seed * 1000 + k)
     prop = vtk.vtkVolumeProperty()
     color = vtk.vtkColorTransferFunction()
     opacity = vtk.vtkPiecewiseFunction()
@@ -106,8 +129,8 @@ for k in range(count) if only is None else [only]:
             mapper.GetLastImage(window, arr)
             print("  sort mode %d error %.4g" % (other, float(np.abs(S.vtk_to_numpy(arr).reshape(H, W, 4) - exact).max())))
         mapper.SetDepthSortMode(sort_mode)
-    checks.check(not bad, "case %d: %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (
-        k, grid.GetNumberOfCells(), mode, conv, "parallel" if cam.GetParallelProjection() else "perspective",
+    checks.check(not bad, "case %d: %s, %d tets, mode %d, convention %d, %s%s: error %.4g, ties %d, messages %d, finite %s" % (
+        k, kind, grid.GetNumberOfCells(), mode, conv, "parallel" if cam.GetParallelProjection() else "perspective",
         ", camera inside" if inside else "", err, ties, len(errors) - before, finite))
 print("%d random scenes: worst error %.3g (bound %.3g), %d ties in all" % (count, worst, BOUND, total_ties))
 sys.exit(checks.finish())

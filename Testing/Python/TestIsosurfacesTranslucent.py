@@ -1,9 +1,9 @@
 """Two translucent isosurfaces inside a volume (a random Delaunay mesh): the
 mapper draws both (GetLastRenderIsosurfaces), in depth order with the volume,
 and its float image is within 1/1024 of the exact reference on every pixel
-both cover that is no tie (ppi_scenes.float_errors: within 1/128 pixel of a
-cell's footprint edge or of a curve where a surface meets a cell face; at most
-1% ties), in perspective and parallel projection, from two sides; the surfaces change the image (by more
+both cover that is no tie (ppi_scenes.float_errors: pixels only one covers,
+and pixels within 1/128 pixel of a curve where a surface meets a cell face; at
+most 1% ties), in perspective and parallel projection, from two sides; the surfaces change the image (by more
 than 0.1). The usual way (vtkContourFilter polygons of the same
 values, translucent, over vtkOpenGLProjectedTetrahedraMapper) is measured
 against the same exact picture for the record. Writes
