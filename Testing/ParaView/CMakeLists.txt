@@ -81,3 +81,12 @@ foreach (case IN ITEMS SolidColor NoArrays Component UnitDistance NoOpenGL)
 endforeach ()
 set_property(TEST TestParaViewMessages.NoOpenGL APPEND PROPERTY ENVIRONMENT
   "LD_PRELOAD=$<TARGET_FILE:ppiTestShaderlessDriver>")
+
+# A user's first session in the GUI (event playback: toolbar, Color Map Editor,
+# dialogs, Properties panel, VCR controls, Save/Load State), each step's
+# screenshot against the exact reference (TestParaViewJourney.py, ppi_journey.py).
+if (PPI_PARAVIEW)
+  ppi_add_paraview_test(TestParaViewJourney "${Python3_EXECUTABLE}" TestParaViewJourney.py
+    "${PPI_DATA_DIR}" "${ppi_pv_temp}")
+  set_tests_properties(TestParaViewJourney PROPERTIES TIMEOUT 900)
+endif ()
