@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <set>
+#include <vector>
 
 namespace ppi
 {
@@ -82,11 +84,99 @@ struct PropertyFunction
   vtkPiecewiseFunction* Gray = nullptr;
   vtkPiecewiseFunction* Opacity = nullptr;
   bool LogScale = false; // bisect in log10(x)
+  // Lab/CIEDE2000: VTK finds the shortest path between two node colours on
+  // every GetTable call (about 0.1 s), GetColor included, so between nodes
+  // the colour comes from one table of TableSamples + 1 entries per interval
+  // (GetTable over the interval), linear between entries in the colour
+  // function's parameter
+  static constexpr int TableSamples = 1 << 14;
+  bool Tabulated = false;
+  bool ColourLog = false;
+  std::vector<double> ColourNodes;
+  mutable std::map<size_t, std::vector<double>> Tables;
+
+  void SetColor(vtkColorTransferFunction* color)
+  {
+    this->Color = color;
+    this->Tabulated = color && color->GetColorSpace() == VTK_CTF_LAB_CIEDE2000;
+    this->ColourLog = color && color->GetScale() == VTK_CTF_LOG10 && color->GetRange()[0] > 0;
+    double node[6];
+    for (int i = 0; this->Tabulated && i < color->GetSize(); ++i)
+    {
+      color->GetNodeValue(i, node);
+      this->ColourNodes.push_back(node[0]);
+    }
+  }
+
+  bool TableColour(double x, double rgb[3]) const
+  {
+    const std::vector<double>& nodes = this->ColourNodes;
+    if (nodes.size() < 2 || !(x > nodes.front() && x < nodes.back()) ||
+      std::binary_search(nodes.begin(), nodes.end(), x))
+    {
+      return false;
+    }
+    const size_t j = std::upper_bound(nodes.begin(), nodes.end(), x) - nodes.begin();
+    const double a = nodes[j - 1], b = nodes[j];
+    std::vector<double>& table = this->Tables[j];
+    if (table.empty())
+    {
+      table.resize(3 * (TableSamples + 1));
+      this->Color->GetTable(a, b, TableSamples + 1, table.data());
+    }
+    auto u = [this](double y) { return this->ColourLog ? std::log10(y) : y; };
+    const double t = (u(x) - u(a)) / (u(b) - u(a)) * TableSamples;
+    const int k = std::min(std::max(static_cast<int>(t), 0), TableSamples - 1);
+    const double w = t - k;
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = (1 - w) * table[3 * k + c] + w * table[3 * (k + 1) + c];
+    }
+    return true;
+  }
+
+  // Calls visit(x) at each table entry strictly inside (a, b) (a and b within
+  // one interval between colour nodes); false where there is no table. The
+  // tabulated colour is linear between entries, so a line that is within
+  // tolerance at a, b and all of these is within it on [a, b].
+  template <typename Visit>
+  bool ForEachTableEntry(double a, double b, Visit visit) const
+  {
+    const std::vector<double>& nodes = this->ColourNodes;
+    if (!this->Tabulated || nodes.size() < 2 || !(a >= nodes.front() && b <= nodes.back()))
+    {
+      return false;
+    }
+    const size_t j = std::upper_bound(nodes.begin(), nodes.end(), a) - nodes.begin();
+    if (j >= nodes.size() || b > nodes[j])
+    {
+      return false;
+    }
+    auto u = [this](double y) { return this->ColourLog ? std::log10(y) : y; };
+    const double ua = u(nodes[j - 1]), ub = u(nodes[j]);
+    const double step = (ub - ua) / TableSamples;
+    const int first = std::max(1, static_cast<int>(std::floor((u(a) - ua) / step)));
+    for (int k = first; k < TableSamples; ++k)
+    {
+      const double v = ua + k * step;
+      const double x = this->ColourLog ? std::pow(10.0, v) : v;
+      if (x >= b)
+      {
+        break;
+      }
+      if (x > a && !visit(x))
+      {
+        break;
+      }
+    }
+    return true;
+  }
 
   Sample operator()(double x) const
   {
     Sample v = { 1, 1, 1, 0 };
-    if (this->Color && this->Color->GetSize() > 0)
+    const bool tabulated = this->Tabulated && this->TableColour(x, v.data());
+    if (!tabulated && this->Color && this->Color->GetSize() > 0)
     {
       // the base class's evaluation: the continuous function, also under the
       // bands of a vtkDiscretizableColorTransferFunction
@@ -130,10 +220,34 @@ void Refine(const PropertyFunction& f, double a, const Sample& fa, double b, con
     const double x = f.FromParameter(ua + (ub - ua) * k / 8.0);
     straight = Straight(fa, fb, (x - a) / (b - a), f(x));
   }
+  if (straight)
+  {
+    // a tabulated colour: a staircase (VTK rounds it to 8 bits) whose treads
+    // can all lie on a line through the 7 points above; every entry decides
+    f.ForEachTableEntry(a, b,
+      [&](double x)
+      {
+        straight = Straight(fa, fb, (x - a) / (b - a), f(x));
+        return straight;
+      });
+  }
   const double um = 0.5 * (ua + ub);
   const double m = f.FromParameter(um);
   if (straight || !(m > a && m < b))
   {
+    out.emplace_back(b, fb);
+    return;
+  }
+  if (!(ub - ua > minWidth) &&
+    f.ForEachTableEntry(a, b,
+      [&](double x)
+      {
+        out.emplace_back(x, f(x));
+        return true;
+      }))
+  {
+    // a tabulated colour still bent at the finest step: its own entries
+    // (exact: it is linear between them)
     out.emplace_back(b, fb);
     return;
   }
@@ -199,7 +313,7 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
   }
   PropertyFunction f;
   const bool gray = property->GetColorChannels(0) == 1;
-  f.Color = gray ? nullptr : property->GetRGBTransferFunction(0);
+  f.SetColor(gray ? nullptr : property->GetRGBTransferFunction(0));
   f.Gray = gray ? property->GetGrayTransferFunction(0) : nullptr;
   f.Opacity = property->GetScalarOpacity(0);
   if (!f.Opacity || f.Opacity->GetSize() == 0)

@@ -24,9 +24,7 @@ foreach (name IN ITEMS
 endforeach ()
 # The continuous transfer function in every colour space and scale, against a
 # truth sampled from VTK's own evaluation: one ctest per case.
-# (CIEDE2000 is not registered: on a loaded 2-core machine its render passed the test's
-# 120 s guard; run it by hand: TestColourSpaces.py CIEDE2000)
-foreach (case IN ITEMS RGB HSV HSVWrap Lab Diverging Step ColourMidpointSharpness
+foreach (case IN ITEMS RGB HSV HSVWrap Lab CIEDE2000 Diverging Step ColourMidpointSharpness
     OpacityMidpointSharpness SharpnessOne OpacityLogScale Discretized RangeColours
     RangeColoursInsideNodes)
   ppi_add_python_test(TestColourSpaces.${case} TestColourSpaces.py ${case})
