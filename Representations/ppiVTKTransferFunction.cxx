@@ -21,6 +21,18 @@ bool SelectScalars(
   const int n = array->GetNumberOfComponents();
   vtkColorTransferFunction* ctf =
     property && property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0) : nullptr;
+  if (n > 1 && property && !property->GetIndependentComponents())
+  {
+    // VTK maps 2 dependent components to colour (0) and opacity (1), 4 to
+    // RGBA; rendering either by one component would be a wrong picture
+    error = "dependent components (vtkVolumeProperty IndependentComponents off; in ParaView "
+            "Use Separate Opacity Array, Map Scalars off or Multi Components Mapping) are not "
+            "supported: the array " +
+      std::string(array->GetName() ? array->GetName() : "") + " has " + std::to_string(n) +
+      " components. Turn IndependentComponents on (in ParaView: Map Scalars on, the other two "
+      "off) to render its magnitude or one component";
+    return false;
+  }
   if (n == 1 || !ctf)
   {
     return true;

@@ -39,7 +39,8 @@ struct ScalarSelection
 };
 
 /// The selection for array under property. false with a message for one that
-/// cannot be rendered (a component beyond the array, RGBCOLORS mode).
+/// cannot be rendered (a component beyond the array, RGBCOLORS mode, dependent
+/// components).
 bool SelectScalars(
   vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection, std::string& error);
 

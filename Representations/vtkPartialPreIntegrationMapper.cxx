@@ -112,6 +112,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
 {
   Internals& I = *this->Impl;
   this->NumberOfCellsRendered = 0;
+  this->LastImageSize[0] = this->LastImageSize[1] = 0; // until this frame draws one
   vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!win)
   {

@@ -209,7 +209,8 @@ public:
   /**
    * Copies the volume-only image of the last render (premultiplied float
    * RGBA, width*height tuples, row 0 at the bottom) into rgba. Makes the
-   * window's context current. Returns false if there is no such image.
+   * window's context current. Returns false if there is no such image (the last
+   * render drew nothing: bad input, an empty grid).
    */
   bool GetLastImage(vtkRenderWindow* window, vtkFloatArray* rgba);
   ///@{

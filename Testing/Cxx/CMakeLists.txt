@@ -45,7 +45,7 @@ set(ppi_bad_input_cases
   EmptyGrid NoScalars MissingNamedArray NonFiniteScalars DegenerateCells Hexahedra
   LargeOffsetTinyCells ZeroUnitDistance EmptyOpacityFunction OneNodeTransferFunctions
   WindowResize TwoWindows ReleaseGraphicsResources IsosurfaceOutOfRange IsosurfaceNaN
-  IsosurfaceCellScalars)
+  IsosurfaceCellScalars DependentComponents)
 set(ppi_render_test_names "")
 foreach (test IN LISTS ppi_render_tests)
   get_filename_component(name "${test}" NAME_WE)

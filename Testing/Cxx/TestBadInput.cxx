@@ -441,6 +441,48 @@ void IsosurfaceCellScalars()
     "isosurfaces of cell scalars: one warning, none drawn (the image without them, bit for bit)");
 }
 
+// Dependent components (IndependentComponentsOff: ParaView's Use Separate
+// Opacity Array, Map Scalars off): not supported, one clear error per layout
+// over two renders and nothing drawn (not the picture of one component); with
+// IndependentComponents on again, the right image.
+void DependentComponents()
+{
+  bool finite, glOk;
+  Rig rig;
+  auto p = Property();
+  for (const int n : { 2, 3, 4 })
+  {
+    auto g = Cube();
+    vtkDataArray* t = g->GetPointData()->GetScalars();
+    vtkNew<vtkDoubleArray> v;
+    v->SetName("v");
+    v->SetNumberOfComponents(n);
+    v->SetNumberOfTuples(t->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < n; ++c)
+      {
+        v->SetComponent(i, c, c == 0 ? t->GetTuple1(i) : 0.5);
+      }
+    }
+    g->GetPointData()->SetScalars(v);
+    p->IndependentComponentsOff();
+    messages = 0;
+    const double e = RenderAndCompare(rig, g, p, finite, glOk, false);
+    const double again = RenderAndCompare(rig, g, p, finite, glOk, false, false);
+    Expect(messages == 1 && glOk && e < 0 && again < 0,
+      std::to_string(n) + " dependent components: one clear error over two renders, nothing drawn (" +
+        std::to_string(messages) + " messages, " + std::to_string(e) + ", " + std::to_string(again) + ")");
+    p->IndependentComponentsOn();
+    p->GetRGBTransferFunction(0)->SetVectorModeToComponent();
+    p->GetRGBTransferFunction(0)->SetVectorComponent(0);
+    messages = 0;
+    const double good = RenderAndCompare(rig, g, p, finite, glOk);
+    Expect(finite && glOk && messages == 0 && good >= 0 && good <= tol,
+      "then IndependentComponents on (component 0): no message, error " + std::to_string(good));
+  }
+}
+
 // The cases, by the name of their ctest (TestBadInput.<Name>).
 const struct
 {
@@ -463,6 +505,7 @@ const struct
   { "IsosurfaceOutOfRange", IsosurfaceOutOfRange },
   { "IsosurfaceNaN", IsosurfaceNaN },
   { "IsosurfaceCellScalars", IsosurfaceCellScalars },
+  { "DependentComponents", DependentComponents },
 };
 }
 

@@ -130,6 +130,17 @@ def unit_distance():
                "ScalarOpacityUnitDistance", "Scalar Opacity Unit Distance")
 
 
+def dependent_components():
+    """ParaView's Use Separate Opacity Array and Map Scalars off make the volume's
+    components dependent, which the mapper does not render: one message each."""
+    v, display = scene()
+    display.OpacityArray = ["POINTS", "RTData"]
+    round_trip(v, display, "separate opacity array",
+               lambda: setattr(display, "UseSeparateOpacityArray", 1),
+               lambda: setattr(display, "UseSeparateOpacityArray", 0),
+               "dependent components", "Use Separate Opacity Array")
+
+
 def no_opengl():
     check("ppiTestShaderlessDriver" in os.environ.get("LD_PRELOAD", ""),
           "runs with the shaderless driver (LD_PRELOAD=%s)" % os.environ.get("LD_PRELOAD", ""))
@@ -150,7 +161,8 @@ def no_opengl():
 
 
 CASES = {"SolidColor": solid_color, "NoArrays": no_arrays, "Component": component,
-         "UnitDistance": unit_distance, "NoOpenGL": no_opengl}
+         "UnitDistance": unit_distance, "DependentComponents": dependent_components,
+         "NoOpenGL": no_opengl}
 if case in CASES:
     CASES[case]()
 else:
