@@ -3,10 +3,14 @@
 
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
@@ -108,6 +112,53 @@ void vtkPartialPreIntegrationMapper::GetLastCellOrder(vtkIdTypeArray* ids)
 // view, cut the cells that nodes (and iso values) cut into pieces, draw them
 // into a float image and composite it over the renderer's. Internals has one
 // method per phase.
+bool vtkPartialPreIntegrationMapper::AvoidDepthPeelingForVolumes(vtkRenderer* renderer)
+{
+  if (!renderer || !renderer->GetUseDepthPeeling() || !renderer->GetUseDepthPeelingForVolumes())
+  {
+    return false;
+  }
+  bool translucent = false;
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    translucent = translucent ||
+      (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) &&
+        prop->HasTranslucentPolygonalGeometry());
+  }
+  if (!translucent)
+  {
+    return false;
+  }
+  renderer->SetUseDepthPeelingForVolumes(false);
+  vtkWarningMacro("Depth peeling for volumes is not supported with translucent geometry: turned "
+                  "off for this renderer (UseDepthPeelingForVolumes; in ParaView the view's Depth "
+                  "Peeling for Volumes); the volume is drawn after the translucent geometry, over "
+                  "it, not ordered with it");
+  return true;
+}
+
+namespace
+{
+// Whether VTK's dual depth peeling is drawing this volume inside its peels.
+bool InsideDepthPeeling(vtkVolume* volume)
+{
+  vtkInformation* keys = volume->GetPropertyKeys();
+  vtkInformationObjectBaseVectorKey* passes = vtkOpenGLRenderPass::RenderPasses();
+  for (int i = 0; keys && keys->Has(passes) && i < keys->Length(passes); ++i)
+  {
+    vtkObjectBase* pass = passes->Get(keys, i);
+    if (pass && pass->IsA("vtkDualDepthPeelingPass"))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
 void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& I = *this->Impl;
@@ -117,6 +168,11 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   if (!win)
   {
     vtkErrorMacro("vtkPartialPreIntegrationMapper needs an OpenGL render window");
+    return;
+  }
+  if (InsideDepthPeeling(volume))
+  {
+    this->AvoidDepthPeelingForVolumes(renderer); // from the next frame on
     return;
   }
   I.UseWindow(win);

@@ -207,6 +207,21 @@ public:
   bool IsSupported(vtkRenderWindow* window) override;
 
   /**
+   * VTK's depth peeling for volumes (vtkRenderer::UseDepthPeelingForVolumes,
+   * on in ParaView's views) draws the volumes inside its peels of translucent
+   * geometry, with draw buffers, culling and shader replacements that only
+   * vtkGPUVolumeRayCastMapper takes part in: this mapper (like VTK's
+   * projected tetrahedra) would draw a broken volume with OpenGL errors.
+   * Where the renderer would do so (depth peeling for volumes on and visible
+   * translucent geometry other than volumes), turns it off for the renderer
+   * with one warning: the volume is then drawn after the translucent
+   * geometry, over it. Returns whether it turned it off. Render() calls it
+   * when it finds itself inside a peel (that frame draws no volume); the
+   * ParaView representation before each render, so no frame lacks it.
+   */
+  bool AvoidDepthPeelingForVolumes(vtkRenderer* renderer);
+
+  /**
    * Copies the volume-only image of the last render (premultiplied float
    * RGBA, width*height tuples, row 0 at the bottom) into rgba. Makes the
    * window's context current. Returns false if there is no such image (the last

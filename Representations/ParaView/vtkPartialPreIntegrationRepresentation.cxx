@@ -9,8 +9,10 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
+#include "vtkPVRenderView.h"
 #include "vtkPartialPreIntegrationMapper.h"
 #include "vtkPointData.h"
+#include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
@@ -184,6 +186,20 @@ void vtkPartialPreIntegrationRepresentation::OnMapperMessage(
   }
   this->Report(event == vtkCommand::ErrorEvent,
     "Partial Pre-Integration: " + text + (todo.empty() ? "" : ". " + todo));
+}
+
+//------------------------------------------------------------------------------
+int vtkPartialPreIntegrationRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (request == vtkPVView::REQUEST_RENDER() && this->GetVisibility())
+  {
+    if (auto* view = vtkPVRenderView::SafeDownCast(inInfo->Get(vtkPVView::VIEW())))
+    {
+      this->Mapper->AvoidDepthPeelingForVolumes(view->GetRenderer());
+    }
+  }
+  return this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
 }
 
 //------------------------------------------------------------------------------

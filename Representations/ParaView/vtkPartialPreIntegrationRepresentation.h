@@ -112,6 +112,15 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   /**
+   * The superclass's; before each render also turns off the view's depth
+   * peeling for volumes where translucent geometry would make VTK draw the
+   * volume inside its peels, which the mapper cannot take part in
+   * (vtkPartialPreIntegrationMapper::AvoidDepthPeelingForVolumes, one message).
+   */
+  int ProcessViewRequest(
+    vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
+
+  /**
    * The superclass's, before each render. Nothing to draw (no array, or
    * shaders this context cannot build): the mapper is left out of the render
    * and one message says why and what to do.

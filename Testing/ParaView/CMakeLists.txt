@@ -105,7 +105,8 @@ endforeach ()
 # with a driver that cannot build the mapper's shaders (ppiTestShaderlessDriver).
 add_library(ppiTestShaderlessDriver SHARED ppiTestShaderlessDriver.c)
 target_link_libraries(ppiTestShaderlessDriver PRIVATE ${CMAKE_DL_LIBS})
-foreach (case IN ITEMS SolidColor NoArrays Component UnitDistance DependentComponents NoOpenGL)
+foreach (case IN ITEMS SolidColor NoArrays Component UnitDistance DependentComponents DepthPeeling
+    NoOpenGL)
   ppi_add_paraview_test(TestParaViewMessages.${case} "${PPI_PVPYTHON}" TestParaViewMessages.py
     "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}" ${case})
 endforeach ()

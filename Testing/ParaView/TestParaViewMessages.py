@@ -18,6 +18,7 @@ Usage: pvpython TestParaViewMessages.py PLUGIN.so TEMPDIR CASE"""
 import os
 import sys
 
+import numpy as np
 import ppi_paraview as P
 from paraview import simple
 from ppi_check import Checks
@@ -141,6 +142,35 @@ def dependent_components():
                "dependent components", "Use Separate Opacity Array")
 
 
+def depth_peeling():
+    """A translucent sphere in the volume with the view's Depth Peeling for
+    Volumes on (ParaView's default): VTK would draw the volume inside its
+    peels, which the mapper cannot take part in (a broken volume, OpenGL
+    errors). It is turned off for the view's renderer with one warning, before
+    the first frame: the screenshots are those with it off, and no error."""
+    pictures = {}
+    for peeling in (0, 1):
+        v, display = scene()
+        v.DepthPeelingForVolumes = peeling
+        sphere = simple.Show(simple.Sphere(Center=[0, 0, 0], Radius=6.0), v)
+        sphere.Opacity = 0.4
+        messages.warnings = []
+        errors, image = frames(v, "depth_peeling_%d" % peeling)
+        warned = ours(messages.warnings)
+        pictures[peeling] = S.vtk_to_numpy(image.GetPointData().GetScalars()).astype(int)
+        check(not errors, "depth peeling for volumes %s: no error (%s)" % (
+            ("on", "off")[peeling == 0], "; ".join(e.strip().splitlines()[-1] for e in errors)))
+        words = ("Depth peeling for volumes", "Depth Peeling for Volumes")
+        check(len(warned) == (1 if peeling else 0) and all(w in "".join(warned) for w in words[:peeling]),
+              "depth peeling for volumes %s: %d warnings naming %s" % (
+                  ("on", "off")[peeling == 0], len(warned), ", ".join(map(repr, words))))
+        simple.Delete(sphere)
+        simple.Delete(display)
+    check(np.abs(pictures[1] - pictures[0]).max() == 0 and pictures[0].max() > 50,
+          "the screenshots with depth peeling for volumes on and off are equal (largest difference "
+          "%d; brightest %d)" % (np.abs(pictures[1] - pictures[0]).max(), pictures[0].max()))
+
+
 def no_opengl():
     check("ppiTestShaderlessDriver" in os.environ.get("LD_PRELOAD", ""),
           "runs with the shaderless driver (LD_PRELOAD=%s)" % os.environ.get("LD_PRELOAD", ""))
@@ -162,6 +192,7 @@ def no_opengl():
 
 CASES = {"SolidColor": solid_color, "NoArrays": no_arrays, "Component": component,
          "UnitDistance": unit_distance, "DependentComponents": dependent_components,
+         "DepthPeeling": depth_peeling,
          "NoOpenGL": no_opengl}
 if case in CASES:
     CASES[case]()
