@@ -188,7 +188,8 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
           << "#define PPI_MODE " << self->IntegrationMode << "\n"
           << "#define PPI_PIECE_CLIP " << ppi::PieceClip << "u\n"
           << "#define PPI_PSI_SERIES_ORDER " << ppi::PsiSeriesOrder << "\n"
-          << "#define PPI_COVERAGE_MARGIN " << CoverageMargin << "\n";
+          << "#define PPI_COVERAGE_MARGIN " << CoverageMargin << "\n"
+          << "#define PPI_COVERAGE_MAX_MOVE " << CoverageMaxMove << "\n";
   if (frame.Perspective)
   {
     defines << "#define PPI_PERSPECTIVE\n";
@@ -406,9 +407,18 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
       prog->SetUniformi("cellScalarTexture", this->CellScalarTB.Unit);
     }
 
+    // No clipping at the near plane: the fragment shader clips each segment
+    // there exactly, and a clipped outline would be the rasteriser's tie
+    // again (the coverage margin moves only the cells' own outlines).
+    const GLboolean depthClamp = glIsEnabled(GL_DEPTH_CLAMP);
+    glEnable(GL_DEPTH_CLAMP);
     this->VAO->Bind();
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(this->Pieces.size() / 2));
     this->VAO->Release();
+    if (!depthClamp)
+    {
+      glDisable(GL_DEPTH_CLAMP);
+    }
     profile.Phase(Mapper::PROFILE_DRAW, true);
 
     this->CellScalarTB.Deactivate(win);

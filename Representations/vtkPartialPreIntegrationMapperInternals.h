@@ -48,6 +48,10 @@ public:
   /// shader's exact test decides which rays meet the cell, not the rasteriser
   /// (which snaps vertices to 1/256 pixel).
   static constexpr double CoverageMargin = 1.0 / 64.0;
+  /// The most a corner moves for the margin, in multiples of the cell's own
+  /// edges: a face seen nearly edge-on (narrower than margin / max) is widened
+  /// by max times its width only.
+  static constexpr double CoverageMaxMove = 4.0;
 
   /// What one frame draws: the camera, the image and the features it needs.
   struct Frame

@@ -79,7 +79,7 @@ vec3 coverageMove(int uses, int o, ivec3 j, vec3 toJ, vec3 perAreaJ, float w, ve
   bvec3 isO = equal(j, ivec3(o));
   vec3 c = uses == 1 ? mix(mix(q2, q1, equal(j.yzx, ivec3(o))), vec3(0.0), isO)
                      : (uses == 2 ? mix(vec3(0.0), max(q1, q2), isO) : vec3(0.0));
-  c = min(c, vec3(4.0));
+  c = min(c, vec3(PPI_COVERAGE_MAX_MOVE));
   // perspective moves the screen point by c_j w_j / w' (w' that of h'):
   // the coefficients that move it by c
   float drawnW = w / max(1.0 - dot(c, w * perWj - 1.0), 0.5);

@@ -10,7 +10,9 @@ cover. Pixels only one covers are ties (a ray that grazes a cell within float
 precision), counted: at most 1% of the covered pixels, 2 at least. Which rays
 meet a cell is the fragment shader's exact test, not the rasteriser's (each
 footprint is drawn slightly enlarged), so no pixel near a footprint edge is
-excused.
+excused, but for cells with a corner behind the eye (the camera inside the
+mesh), which are drawn unenlarged: a pixel over the bound within 1/128 pixel of
+such a cell's projected edge is a tie too (ppi_scenes.eye_plane_edge_distance).
 Usage: TestFuzz.py [COUNT] [SEED] [CASE] [SORT MODE, default 2 = topological]
 (CASE: rerun that case alone and print its worst pixels and each sort mode's error)"""
 import sys
@@ -113,6 +115,13 @@ for k in range(count) if only is None else [only]:
     both = (img[..., 3] > 0) & (exact[..., 3] > 0)
     d = np.abs(img - exact).max(axis=2)
     ties = int(((img[..., 3] > 0) != (exact[..., 3] > 0)).sum())
+    over = [tuple(p) for p in np.argwhere(both & (d > BOUND))]
+    if over and finite and not cam.GetParallelProjection():
+        # cells with a corner behind the eye keep the rasteriser's coverage
+        for p, dist in zip(over, S.eye_plane_edge_distance(grid, cam, W, H, over)):
+            if dist < S.TIE_PIXELS:
+                both[p] = False
+                ties += 1
     err = float(d[both].max(initial=0.0)) if finite else float("inf")
     worst = max(worst, err)
     total_ties += ties

@@ -307,6 +307,42 @@ def footprint_edge_distance(grid, camera, width, height, pixels):
     return out
 
 
+def eye_plane_edge_distance(grid, camera, width, height, pixels):
+    """For each (row, column) in `pixels`: the distance in pixels from the pixel
+    centre to the nearest projected edge of a cell with a corner behind the eye
+    (perspective; the camera inside the mesh). The mapper moves each cell's
+    outline out by a margin so that its exact test decides coverage, but not
+    for such cells (their footprint is unbounded on the screen): there the
+    rasteriser decides, and a pixel centre this close to an edge is a tie.
+    An edge with one corner behind the eye projects onto the line through both
+    projections (lines stay lines), with both in front onto their segment."""
+    conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
+    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+    pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    h = np.c_[pts, np.ones(len(pts))] @ M.T
+    w = h[:, 3]
+    xy = (h[:, :2] / np.where(w == 0, 1e-300, w)[:, None] + 1.0) * 0.5 * np.array([width, height]) - 0.5
+    cells = conn[(w[conn] <= 0).any(axis=1)]
+    out = []
+    for j, i in pixels:
+        p = np.array([i, j], float)
+        best = np.inf
+        for a in range(4):
+            for b in range(a + 1, 4):
+                ia, ib = cells[:, a], cells[:, b]
+                front = (w[ia] > 0).astype(int) + (w[ib] > 0)
+                keep = front > 0
+                A, B = xy[ia[keep]], xy[ib[keep]]
+                e = B - A
+                t = ((p - A) * e).sum(axis=1) / np.maximum((e * e).sum(axis=1), 1e-300)
+                t = np.where(front[keep] == 2, np.clip(t, 0.0, 1.0), t)  # segment, or the whole line
+                if len(A):
+                    best = min(best, float(np.sqrt((((A + t[:, None] * e) - p) ** 2).sum(axis=1)).min()))
+        out.append(best)
+    return out
+
+
 TIE_PIXELS = 1 / 128.0  # an isosurface's edge on a cell face this close to a pixel centre: a tie
 
 
