@@ -236,7 +236,9 @@
          is one way, stock to ours) so that switching between "Volume" and
          "Partial Pre-Integration" keeps them. The stock "Volume Rendering"
          group is shown for "Volume" only, so our group shows the unit
-         distance too (as PPIScalarOpacityUnitDistance). -->
+         distance too (as PPIScalarOpacityUnitDistance); an edit there goes
+         back to the stock property (vtkPartialPreIntegrationAutoColoring's
+         observer), so it is one value. -->
     <Extension name="UnstructuredGridRepresentation">
       <RepresentationType subproxy="PartialPreIntegrationRepresentation"
                           text="Partial Pre-Integration" />

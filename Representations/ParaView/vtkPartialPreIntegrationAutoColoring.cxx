@@ -34,6 +34,25 @@ bool OffersOurs(vtkSMProxy* proxy)
   return domain && domain->IsInDomain(TypeName, index);
 }
 
+// Scalar Opacity Unit Distance: the stock volume representation's property and
+// ours (our sub-proxy's, exposed under another name), one value.
+const char* const StockUnitDistance = "ScalarOpacityUnitDistance";
+const char* const OurUnitDistance = "PPIScalarOpacityUnitDistance";
+
+void CopyUnitDistance(vtkSMProxy* proxy, const char* from, const char* to)
+{
+  if (!proxy->GetProperty(from) || !proxy->GetProperty(to))
+  {
+    return;
+  }
+  const double value = vtkSMPropertyHelper(proxy, from).GetAsDouble();
+  if (vtkSMPropertyHelper(proxy, to).GetAsDouble() != value)
+  {
+    vtkSMPropertyHelper(proxy, to).Set(value);
+    proxy->UpdateProperty(to);
+  }
+}
+
 // The proxies and session proxy managers being watched (each entry removed
 // when its observer goes, i.e. when the object it observes is deleted).
 std::set<vtkSMProxy*> WatchedProxies;
@@ -66,6 +85,12 @@ public:
       if (name && std::strcmp(name, "Representation") == 0)
       {
         this->Pending = IsOurs(proxy);
+      }
+      else if (name && std::strcmp(name, OurUnitDistance) == 0)
+      {
+        // ParaView shares the stock property with ours one way (stock to
+        // ours); an edit in our group goes back to the stock one here
+        CopyUnitDistance(proxy, OurUnitDistance, StockUnitDistance);
       }
     }
     else if (event == vtkCommand::UpdateEvent && this->Pending)

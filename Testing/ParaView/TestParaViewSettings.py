@@ -2,7 +2,10 @@
 mapper: the defaults (IntegrationMode "Partial Pre-Integration", PsiTableSize
 512) on the display and in the mapper; IntegrationMode "Average" reaches the
 mapper and gives another image, which the baseline comparison must reject;
-PsiTableSize 64 reaches the mapper. No VTK error is printed.
+PsiTableSize 64 reaches the mapper. Scalar Opacity Unit Distance is one value
+whichever group edits it (the stock ScalarOpacityUnitDistance or our
+PPIScalarOpacityUnitDistance): both show it, the rendered volume has it, and
+"Volume" keeps it after a switch. No VTK error is printed.
 Usage: pvpython TestParaViewSettings.py PLUGIN.so BASELINE.png TEMPDIR"""
 import os
 import sys
@@ -37,6 +40,34 @@ display.IntegrationMode = "Partial Pre-Integration"
 display.PsiTableSize = 64
 P.screenshot(v, os.path.join(temp, "TestParaViewSettings-psi64.png"))
 check(mapper.GetPsiTableSize() == 64, "PsiTableSize=64 reached the mapper")
+
+# Scalar Opacity Unit Distance: one value, edited in either group (the stock
+# "Volume Rendering" one, ScalarOpacityUnitDistance, or ours,
+# PPIScalarOpacityUnitDistance), seen in both and by both representations
+
+
+def unit_distances():
+    ours = mapper_unit()
+    return display.ScalarOpacityUnitDistance, display.PPIScalarOpacityUnitDistance, ours
+
+
+def mapper_unit():
+    P.screenshot(v, os.path.join(temp, "TestParaViewSettings-unit.png"))
+    return P.vtk_representation(display).GetActor().GetProperty().GetScalarOpacityUnitDistance()
+
+
+for name, value in (("PPIScalarOpacityUnitDistance", 2.5), ("ScalarOpacityUnitDistance", 0.75),
+                    ("PPIScalarOpacityUnitDistance", 1.5)):
+    setattr(display, name, value)
+    got = unit_distances()
+    check(all(abs(x - value) < 1e-12 for x in got),
+          "%s = %g: stock, ours and the rendered volume's unit distance %s" % (name, value, got))
+display.SetRepresentationType("Volume")
+P.screenshot(v, os.path.join(temp, "TestParaViewSettings-volume.png"))
+check(abs(display.ScalarOpacityUnitDistance - 1.5) < 1e-12,
+      "switched to Volume: its unit distance is the one set in our group (%g)"
+      % display.ScalarOpacityUnitDistance)
+display.SetRepresentationType(P.REPRESENTATION)
 
 errors = messages.take()
 check(not errors, "no VTK errors (%d: %s)" % (len(errors), errors[:3]))

@@ -17,8 +17,8 @@ state = os.path.join(temp, "TestParaViewState.pvsm")
 saved_png = os.path.join(temp, "TestParaViewState-saved.png")
 loaded_png = os.path.join(temp, "TestParaViewState-loaded.png")
 # ScalarOpacityUnitDistance is the stock volume representation's property,
-# shared with ours (one way: stock -> ours); PPIScalarOpacityUnitDistance shows
-# ours in the "Partial Pre-Integration" group of the GUI.
+# shared with ours; PPIScalarOpacityUnitDistance shows ours in the "Partial
+# Pre-Integration" group of the GUI (an edit there goes back to the stock one).
 SETTINGS = {"IntegrationMode": "Average", "PsiTableSize": 64, "ScalarOpacityUnitDistance": 2.5,
             "InteractiveImageSampleDistance": 3.0}
 checks = Checks()
