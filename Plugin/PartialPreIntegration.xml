@@ -77,11 +77,13 @@
                          number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool" />
-        <Documentation>Split each ray segment at the colour and opacity
-        nodes it crosses (those where the function bends) and integrate the
-        pieces separately: exact for piecewise-linear transfer functions, so
-        narrow opacity peaks inside cells are not lost. Costs time only where
-        nodes cut cells.</Documentation>
+        <Documentation>Each ray segment is integrated between the colour and
+        opacity nodes it crosses (those where the function bends): exact for
+        piecewise-linear transfer functions, so narrow opacity peaks inside
+        cells are not lost. On: cells that nodes cut are drawn once per
+        interval while such pieces are few (at most 2.5 per cell), else once,
+        the fragment shader looping over the nodes. Off: always the loop.
+        Both are exact; the choice is speed.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AttenuationConvention"
                          label="Attenuation Convention"

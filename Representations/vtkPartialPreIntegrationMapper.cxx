@@ -36,6 +36,7 @@ void vtkPartialPreIntegrationMapper::PrintSelf(ostream& os, vtkIndent indent)
   const char* conventions[] = { "Linear", "Logarithmic" };
   os << indent << "IntegrationMode: " << modes[this->IntegrationMode] << "\n";
   os << indent << "SplitAtTransferFunctionNodes: " << this->SplitAtTransferFunctionNodes << "\n";
+  os << indent << "MaximumPiecesPerCell: " << this->MaximumPiecesPerCell << "\n";
   os << indent << "DepthSortMode: " << sorts[this->DepthSortMode] << "\n";
   os << indent << "AttenuationConvention: " << conventions[this->AttenuationConvention] << "\n";
   os << indent << "IsosurfacesInVolume: " << this->IsosurfacesInVolume << "\n";

@@ -87,17 +87,33 @@ public:
 
   ///@{
   /**
-   * Split each segment at the colour and opacity nodes it crosses and
-   * integrate the pieces separately: exact for piecewise-linear transfer
-   * functions (up to the table error). Only nodes where the function bends
-   * by more than 1/2048 in colour or 1e-3 (relative) in attenuation count
-   * (ppi::KeyNodes). A cell that such nodes cut is drawn once per interval
-   * between them (ppi::OrderPieces); other cells once. On by default. Not
-   * used by AVERAGE mode.
+   * Each segment is integrated between the colour and opacity nodes it
+   * crosses, separately: exact for piecewise-linear transfer functions (up to
+   * the table error). Only nodes where the function bends by more than 1/2048
+   * in colour or 1e-3 (relative) in attenuation count (ppi::KeyNodes). On
+   * (default): a cell that such nodes cut is drawn once per interval between
+   * them (ppi::OrderPieces), while the pieces number at most
+   * MaximumPiecesPerCell per cell on average; beyond that, and with this
+   * off, each cell is drawn once and the fragment shader integrates the parts
+   * of its segment between the nodes front to back (a loop over the nodes
+   * the segment crosses). Isosurfaces always split. In AVERAGE mode neither:
+   * the average of the function at the segment's two ends.
    */
   vtkSetMacro(SplitAtTransferFunctionNodes, bool);
   vtkGetMacro(SplitAtTransferFunctionNodes, bool);
   vtkBooleanMacro(SplitAtTransferFunctionNodes, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The pieces per cell (total pieces / cells) above which cut cells are not
+   * split but integrated node by node in the fragment shader (see
+   * SplitAtTransferFunctionNodes). Default 2.5, measured on llvmpipe
+   * (Benchmarks/bench_split.py: at 2 pieces a cell the loop costs 8-17% more,
+   * from 3.3 on 25-51% less); 0: never split.
+   */
+  vtkSetClampMacro(MaximumPiecesPerCell, double, 0.0, 1.0e9);
+  vtkGetMacro(MaximumPiecesPerCell, double);
   ///@}
 
   ///@{
@@ -339,6 +355,7 @@ protected:
   int SortCount = 0;
   int PsiTableSize = 512;
   int TransferFunctionSize = 4096;
+  double MaximumPiecesPerCell = 2.5;
   int LastImageSize[2] = { 0, 0 };
   vtkIdType GPUMemoryBytes = 0;
   vtkIdType NumberOfCellsRendered = 0;

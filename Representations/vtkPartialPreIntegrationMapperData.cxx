@@ -359,6 +359,11 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
   ppi::NodeBrackets(this->NodePositions, values, nvalues, stride, this->PointNodes);
   this->NeedsSplit = ppi::CellNodes(this->Tets.data(), this->CellIds.size(), this->CellData,
     this->PointNodes, values, stride, this->CellNodes);
+  this->SplitPieces = 0;
+  for (size_t c = 0; c < this->CellIds.size(); ++c)
+  {
+    this->SplitPieces += this->CellNodes[2 * c + 1] - this->CellNodes[2 * c] + 1;
+  }
   this->TransferFunctionTime = tfTime;
   this->UnitDistance = unitDistance;
   this->Channels = channels;
@@ -468,8 +473,13 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
 void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame& frame)
 {
   const bool surfaces = this->SurfaceNodes > 0;
+  // pieces, unless they would be many: then the fragment loop (exact too)
+  const bool fewPieces = static_cast<double>(this->SplitPieces) <=
+    self->MaximumPiecesPerCell * static_cast<double>(this->CellIds.size());
   frame.Split = this->NeedsSplit && !this->CellData &&
-    (surfaces || (self->SplitAtTransferFunctionNodes && self->IntegrationMode != Mapper::AVERAGE));
+    (surfaces ||
+      (self->SplitAtTransferFunctionNodes && fewPieces &&
+        self->IntegrationMode != Mapper::AVERAGE));
   frame.Surfaces = surfaces && frame.Split;
   frame.SurfacesOnly = this->Surfaces.SurfacesOnly;
   const std::array<double, 2> piecesKey = { static_cast<double>(frame.Split),

@@ -156,6 +156,7 @@ public:
   int Convention = -1;
   ppi::TransferFunction TF; // what the GPU integrates (and the reference)
   bool NeedsSplit = false;  // some node strictly inside some cell's scalar range
+  size_t SplitPieces = 0;   // the pieces the cells would be split into
   bool ConstantTau = false; // one attenuation everywhere
   int TransferFunctionSamples = 0;
   int PsiTextureSize = 0;

@@ -13,7 +13,9 @@
 //   PPI_SPLIT          cells that nodes cut come as one piece per interval
 //                      between nodes: clip the segment to the piece's
 //   PPI_NODES          nodes cut some cells, not split: find the function's
-//                      value at both ends among the nodes
+//                      value at both ends among the nodes, and (but in
+//                      AVERAGE mode) integrate the parts between the nodes
+//                      the segment crosses, front to back
 //   PPI_CONSTANT_TAU   attenuation is the same everywhere: Psi(a,a) closed form
 //   PPI_CELL_SCALARS   one scalar per cell: constant colour and attenuation
 //   PPI_OPAQUE_DEPTH   stop segments at the opaque geometry's depth
@@ -326,6 +328,31 @@ void main()
     // bound, the surface at its front; otherwise at its back
     gl_FragData[0] = dScalarNear.x > 0.0 ? layer + (1.0 - layer.a) * volume
                                          : volume + (1.0 - volume.a) * layer;
+  }
+#elif defined(PPI_NODES) && PPI_MODE != PPI_MODE_AVERAGE
+  {
+    // not split: the nodes between sF and sB cut the segment here, in ray
+    // order; colour and attenuation are linear on each part, which is
+    // integrated and composited front to back (one fragment per pixel and
+    // cell, however many nodes cross it)
+    bool up = sB > sF;
+    int first = up ? upperF : upperF - 1;
+    int count = up ? upperB - upperF : upperF - upperB;
+    int step = up ? 1 : -1;
+    float perScalar = sB != sF ? 1.0 / (sB - sF) : 0.0;
+    vec4 result = vec4(0.0);
+    vec4 value = front;
+    float done = 0.0; // the fraction of the segment integrated
+    for (int n = 0; n < count; ++n)
+    {
+      int m = first + n * step;
+      float f = clamp((nodePosition(m) - sF) * perScalar, done, 1.0);
+      vec4 next = texelFetch(nodeValues, m);
+      result += (1.0 - result.a) * integrate(value, next, (f - done) * D);
+      value = next;
+      done = f;
+    }
+    gl_FragData[0] = result + (1.0 - result.a) * integrate(value, back, (1.0 - done) * D);
   }
 #else
   gl_FragData[0] = integrate(front, back, D);

@@ -19,7 +19,7 @@ foreach (name IN ITEMS
     TestSeveralVolumesInOneRenderer TestTranslucentSurfaceNotCut TestCameraInside
     TestInteractiveImageSampleDistance TestImageSampleDistanceSettings
     TestInteractiveOpaqueGeometry TestFacePlaneRays TestScalarOffset TestVectorComponents
-    TestManyLayers)
+    TestManyLayers TestPiecesOrLoop)
   ppi_add_python_test(${name} ${name}.py)
 endforeach ()
 # The continuous transfer function in every colour space and scale, against a
@@ -40,9 +40,11 @@ foreach (case IN ITEMS U S U-inverted S-inverted)
 endforeach ()
 ppi_add_python_test(TestFuzz TestFuzz.py 200)
 # more seeds: every pixel within 1/1024 must hold on any seed, not one
-foreach (seed IN ITEMS 99 31337)
+foreach (seed IN ITEMS 99 31337 4242)
   ppi_add_python_test(TestFuzzSeed${seed} TestFuzz.py 200 ${seed})
 endforeach ()
+# cut cells never split: the fragment shader's loop over the nodes, as exact
+ppi_add_python_test(TestFuzzLoop TestFuzz.py 200 9001 all - loop)
 ppi_add_python_test(TestOpaqueSurfacesCutVolume TestOpaqueSurfacesCutVolume.py
   "${CMAKE_BINARY_DIR}/Testing/Temporary")
 # isosurfaces inside the volume (they write their pictures to Testing/Temporary)

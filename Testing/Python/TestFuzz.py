@@ -13,7 +13,9 @@ footprint is drawn slightly enlarged), so no pixel near a footprint edge is
 excused, but for cells with a corner behind the eye (the camera inside the
 mesh), which are drawn unenlarged: a pixel over the bound within 1/128 pixel of
 such a cell's projected edge is a tie too (ppi_scenes.eye_plane_edge_distance).
-Usage: TestFuzz.py [COUNT] [SEED] [CASE] [SORT MODE, default 2 = topological]
+Usage: TestFuzz.py [COUNT] [SEED] [CASE] [SORT MODE, default 2 = topological, - for it] [loop]
+(loop: cut cells never split into pieces, the fragment shader's loop over the
+nodes instead)
 (CASE: rerun that case alone and print its worst pixels and each sort mode's error)"""
 import sys
 
@@ -48,7 +50,9 @@ def folded(like, seed):
 
 errors = []
 mapper = S.vtkPartialPreIntegrationMapper()
-mapper.SetDepthSortMode(int(sys.argv[4]) if len(sys.argv) > 4 else 2)
+mapper.SetDepthSortMode(int(sys.argv[4]) if len(sys.argv) > 4 and sys.argv[4] != "-" else 2)
+if len(sys.argv) > 5 and sys.argv[5] == "loop":
+    mapper.SetMaximumPiecesPerCell(0)  # cut cells not split: the fragment loop over the nodes
 mapper.AddObserver(vtk.vtkCommand.ErrorEvent, lambda *a: errors.append(1))
 window = vtk.vtkRenderWindow()
 window.SetSize(W, H)

@@ -1,8 +1,10 @@
 """A narrow opacity peak that lies between the vertex values of the cells:
-the transfer function bends inside the cells, so each cell must be split at
-the function's nodes. With splitting, the table and the Exact integration are
-within 1/255 of the exact CPU reference; without splitting the error is far
-larger (which shows the scene needs the split). VTK's CPU partial
+the transfer function bends inside the cells, so each segment must be
+integrated between the function's nodes. Split into pieces, the table and the
+Exact integration are within 1/255 of the exact CPU reference, and so is the
+table without splitting (the fragment shader's loop over the nodes); AVERAGE
+mode, which takes the function at the segment's ends only, is far off (which
+shows the scene needs the nodes). VTK's CPU partial
 pre-integration (vtkUnstructuredGridPartialPreIntegration, which splits at
 colour nodes only) misses the peak that ours renders."""
 import sys
@@ -36,8 +38,10 @@ for name, mode, split in [("table+split", 1, True), ("exact+split", 2, True),
         name, res[name]["max"], res[name]["rms"], m.GetLastRenderSplit()))
 check(res["table+split"]["max"] <= 1 / 255.0, "narrow peak with splitting within 1/255 of exact")
 check(res["exact+split"]["max"] <= 1 / 255.0, "narrow peak, Exact mode with splitting within 1/255")
-check(res["table, no split"]["max"] > 4 * res["table+split"]["max"],
-      "without splitting the peak is far off (recorded above)")
+check(res["table, no split"]["max"] <= 1 / 255.0,
+      "narrow peak without splitting (the fragment loop over the nodes) within 1/255")
+check(res["average"]["max"] > 4 * max(res["table+split"]["max"], 1 / 1024.0),
+      "AVERAGE mode (the function at the segment's ends only) is far off (recorded above)")
 
 # VTK's CPU partial pre-integration splits only at colour nodes
 rc = vtk.vtkUnstructuredGridVolumeRayCastMapper()
