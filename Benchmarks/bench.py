@@ -246,9 +246,10 @@ TIE_PIXELS = 1 / 128.0  # a cell's footprint edge this close to a pixel centre: 
 def worst_pixels(img, exact, grid, camera):
     """How many pixels are off by more than 1/1024 in float, and where the
     worst one is: its position, error and whether a cell's footprint edge
-    passes within TIE_PIXELS of its centre (the rasteriser and the exact
-    intersection may then disagree on that cell); also the worst error over
-    the pixels that are no such tie (of the 50 worst)."""
+    passes within TIE_PIXELS of its centre (where, before coverage became the
+    fragment shader's exact test, the rasteriser and the exact intersection
+    could disagree on that cell); also the worst error over the pixels away
+    from such edges (of the 50 worst)."""
     d = np.abs(img.astype(np.float64) - exact).max(axis=2)
     over = int((d > 1 / 1024.0).sum())
     order = np.argsort(d.ravel())[::-1][:50]
@@ -258,7 +259,7 @@ def worst_pixels(img, exact, grid, camera):
     j, i = divmod(int(order[0]), w)
     worst = {"x": i, "y": j, "error": float(d[j, i]),
              "footprint_edge_px": dist[0] if dist else None,
-             "kind": ("rasterisation tie (cell edge within 1/128 px)" if dist and dist[0] < TIE_PIXELS
+             "kind": ("at a footprint edge (within 1/128 px)" if dist and dist[0] < TIE_PIXELS
                       else "interior" if exact[j, i, 3] > 0 else "outside the exact footprint")}
     untied = [float(d[p]) for p, e in zip(pixels, dist) if e >= TIE_PIXELS]
     if not untied:  # every pixel over the bound (of the 50 worst) is a tie

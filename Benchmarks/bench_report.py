@@ -71,7 +71,7 @@ def markdown(results):
         lines += ["## %s (%d tetrahedra, %dx%d; exact reference %.1f s)" % (
             scene["name"], scene["tets"], scene["size"][0], scene["size"][1], scene["exact_seconds"]), "",
             "| renderer | first (s) | median (s) | max error | RMS error | > 1/255 | our float max | "
-            "px > 1/1024 | worst pixel (x, y): what | float max without ties | GPU MiB |",
+            "px > 1/1024 | worst pixel (x, y): what | float max away from footprint edges | GPU MiB |",
             "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in scene["renderers"]:
             e = r["error_8bit_rgb"]
@@ -88,7 +88,10 @@ def markdown(results):
         lines.append("")
     if results.get("scaling"):
         lines += ["## Frame time against the number of tetrahedra (wavelet, 1024x768)", "",
-                  "Tiny view: the same mesh a few pixels wide (what each cell costs before fragments).", "",
+                  "Tiny view: the same mesh a few pixels wide (what each cell costs before fragments).", ""]
+        if results.get("scaling_date"):
+            lines += ["Measured %s." % results["scaling_date"], ""]
+        lines += [
                   "| tetrahedra | renderer | median (s) | tetrahedra/s | ratio to VTK PT | tiny view (s) | pieces | CPU B/tet | GPU B/tet |",
                   "|---|---|---|---|---|---|---|---|---|"]
         vtk_t = {r["tets"]: r["median_frame_s"] for r in results["scaling"]["tets"] if r["renderer"] == "VTK projected tetrahedra"}
