@@ -165,16 +165,16 @@ void TetNeighbors(
     {
       ++j;
     }
-    // the gradients of the two cells' barycentric coordinates across the face
-    // point into each cell: the same way if both lie on one side
-    const float* g0 = planes ? planes + 4 * faces[i].Slot : nullptr;
-    const float* g1 = planes ? planes + 4 * faces[i + 1].Slot : nullptr;
-    const bool folded = j - i == 2 && planes &&
-      static_cast<double>(g0[0]) * g1[0] + static_cast<double>(g0[1]) * g1[1] +
-          static_cast<double>(g0[2]) * g1[2] >
-        0;
     if (j - i == 2)
     {
+      // the gradients of the two cells' barycentric coordinates across the
+      // face point into each cell: the same way if both lie on one side
+      const float* g0 = planes ? planes + 4 * faces[i].Slot : nullptr;
+      const float* g1 = planes ? planes + 4 * faces[i + 1].Slot : nullptr;
+      const bool folded = planes &&
+        static_cast<double>(g0[0]) * g1[0] + static_cast<double>(g0[1]) * g1[1] +
+            static_cast<double>(g0[2]) * g1[2] >
+          0;
       neighbors[faces[i].Slot] = folded ? -2 : static_cast<int32_t>(faces[i + 1].Slot / 4);
       neighbors[faces[i + 1].Slot] = folded ? -2 : static_cast<int32_t>(faces[i].Slot / 4);
     }
