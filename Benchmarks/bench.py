@@ -114,7 +114,9 @@ def disk(data):
     return g
 
 
-COOL_WARM = lambda lo, hi: [(lo, 0.23, 0.30, 0.75), (0.5 * (lo + hi), 0.87, 0.87, 0.87), (hi, 0.71, 0.02, 0.15)]
+def COOL_WARM(lo, hi):
+    """ParaView's Cool to Warm nodes over [lo, hi] (as nodes of an RGB function)."""
+    return [(lo + t * (hi - lo), r, g, b) for t, r, g, b in S.COOL_TO_WARM]
 
 
 def scenes(data, quick):
@@ -321,11 +323,6 @@ def measure_scene(name, grid, prop, view, size, renderers, frames, outdir):
             "renderers": rows}
 
 
-# ParaView's default colour map, "Cool to Warm" (its preset: Diverging), over [0, 1]
-COOL_TO_WARM = [(0.0, 0.231373, 0.298039, 0.752941), (0.5, 0.865003, 0.865003, 0.865003),
-                (1.0, 0.705882, 0.0156863, 0.14902)]
-
-
 def colormap_maps(quick):
     """(label, colour nodes as (t, r, g, b) over [0, 1], colour space, scale): the
     smooth RGB maps of 4..256 nodes, and ParaView's default Cool to Warm in its
@@ -336,10 +333,10 @@ def colormap_maps(quick):
         ts = [i / (nodes - 1.0) for i in range(nodes)]
         maps.append(("smooth RGB", [(t, 0.27 + 0.7 * t * t, 0.1 + 0.8 * np.sin(1.5 * t),
                                      0.33 + 0.3 * np.cos(3 * t)) for t in ts], "RGB", "linear"))
-    maps += [("Cool to Warm, its nodes in RGB", COOL_TO_WARM, "RGB", "linear"),
-             ("Cool to Warm (Diverging)", COOL_TO_WARM, "Diverging", "linear"),
-             ("Cool to Warm nodes in RGB, log10", COOL_TO_WARM, "RGB", "log10"),
-             ("Cool to Warm (Diverging), log10", COOL_TO_WARM, "Diverging", "log10")]
+    maps += [("Cool to Warm, its nodes in RGB", S.COOL_TO_WARM, "RGB", "linear"),
+             ("Cool to Warm (Diverging)", S.COOL_TO_WARM, "Diverging", "linear"),
+             ("Cool to Warm nodes in RGB, log10", S.COOL_TO_WARM, "RGB", "log10"),
+             ("Cool to Warm (Diverging), log10", S.COOL_TO_WARM, "Diverging", "log10")]
     return maps
 
 
@@ -355,14 +352,7 @@ def colormap_series(frames, quick):
     grid = S.wavelet(n)
     lo, hi = grid.GetPointData().GetScalars().GetRange()
     for label, nodes, space, scale in colormap_maps(quick):
-        prop = S.wavelet_property(unit_distance=1.0)
-        cmap = prop.GetRGBTransferFunction(0)
-        cmap.RemoveAllPoints()
-        for t, r, g, b in nodes:
-            cmap.AddRGBPoint(37 + 240 * t, r, g, b)
-        getattr(cmap, "SetColorSpaceTo" + space)()
-        if scale == "log10":
-            cmap.SetScaleToLog10()
+        prop = S.wavelet_colour_map(nodes, space, scale)
         sc = S.Scene(grid, prop, ours(1)(), size=(256, 192) if quick else (1024, 768))
         sc.default_view()
         truth, stats = S.continuous_property(prop, (lo, hi), colour_tolerance=1e-4,

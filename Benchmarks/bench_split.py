@@ -72,14 +72,7 @@ def main():
     for label, nodes, space, scale in B.colormap_maps(False):
         if args.only not in label:
             continue
-        prop = S.wavelet_property(unit_distance=1.0)
-        cmap = prop.GetRGBTransferFunction(0)
-        cmap.RemoveAllPoints()
-        for t, r, g, b in nodes:
-            cmap.AddRGBPoint(37 + 240 * t, r, g, b)
-        getattr(cmap, "SetColorSpaceTo" + space)()
-        if scale == "log10":
-            cmap.SetScaleToLog10()
+        prop = S.wavelet_colour_map(nodes, space, scale)
         measure("wavelet, %s (%d nodes)" % (label, len(nodes)), grid, prop, (1024, 768))
     for name, build, make_prop, view, size, _ in B.scenes(args.data, False):
         if args.only not in name or name.startswith("tet_"):

@@ -120,6 +120,10 @@ struct PropertyFunction
     }
   }
 
+  // The colour function's own parameter, in which VTK's GetTable spaces its
+  // entries: log10(x) on a log scale.
+  double ColourParameter(double x) const { return this->ColourLog ? std::log10(x) : x; }
+
   bool TableColour(double x, double rgb[3]) const
   {
     const std::vector<double>& nodes = this->ColourNodes;
@@ -136,8 +140,8 @@ struct PropertyFunction
       table.resize(3 * (TableSamples + 1));
       this->Color->GetTable(a, b, TableSamples + 1, table.data());
     }
-    auto u = [this](double y) { return this->ColourLog ? std::log10(y) : y; };
-    const double t = (u(x) - u(a)) / (u(b) - u(a)) * TableSamples;
+    const double t = (this->ColourParameter(x) - this->ColourParameter(a)) /
+      (this->ColourParameter(b) - this->ColourParameter(a)) * TableSamples;
     const int k = std::min(std::max(static_cast<int>(t), 0), TableSamples - 1);
     const double w = t - k;
     for (int c = 0; c < 3; ++c)
@@ -164,14 +168,14 @@ struct PropertyFunction
     {
       return false;
     }
-    auto u = [this](double y) { return this->ColourLog ? std::log10(y) : y; };
-    const double ua = u(nodes[j - 1]), ub = u(nodes[j]);
+    const double ua = this->ColourParameter(nodes[j - 1]), ub = this->ColourParameter(nodes[j]);
     const double step = (ub - ua) / TableSamples;
-    const int first = std::max(1, static_cast<int>(std::floor((u(a) - ua) / step)));
+    const int first =
+      std::max(1, static_cast<int>(std::floor((this->ColourParameter(a) - ua) / step)));
     for (int k = first; k < TableSamples; ++k)
     {
       const double v = ua + k * step;
-      const double x = this->ColourLog ? std::pow(10.0, v) : v;
+      const double x = this->ColourLog ? std::pow(10.0, v) : v; // the entry's scalar
       if (x >= b)
       {
         break;

@@ -17,7 +17,6 @@ import time
 import numpy as np
 import ppi_scenes as S
 from ppi_check import Checks
-from vtkmodules.util.numpy_support import vtk_to_numpy
 
 MAX_LEVELS = 8      # largest difference of a channel, in 1/255
 MEAN_LEVELS = 0.1   # mean absolute difference over all channels and pixels
@@ -34,15 +33,6 @@ def free_port():
         return s.getsockname()[1]
 
 
-def load(path):
-    reader = S.vtk.vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
-
-
 def render(representation, server=None):
     out = os.path.join(temp, "TestParaViewClientServer-%s-%s.png" % (
         representation.replace(" ", ""), "server" if server else "builtin"))
@@ -56,7 +46,7 @@ def render(representation, server=None):
     check(ok, "%s, %s: rendered" % (representation, "pvserver" if server else "built-in session"))
     if not ok:
         print(p.stdout[-3000:])
-    return load(out) if ok else None
+    return S.png_rgb(out) if ok else None
 
 
 results = {}

@@ -20,7 +20,6 @@ import sys
 import numpy as np
 import ppi_scenes as S
 from ppi_check import Checks
-from vtkmodules.util.numpy_support import vtk_to_numpy
 
 MAX_LEVELS = 8           # largest difference of a channel, in 1/255
 MEAN_LEVELS = 0.5        # mean absolute difference over all channels and pixels
@@ -45,15 +44,6 @@ def run(command, out):
     if p.returncode != 0:
         print(p.stdout[-4000:])
     return ranks
-
-
-def load(path):
-    reader = S.vtk.vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
 
 
 def difference(a, b):
@@ -85,7 +75,7 @@ check(serial == [CELLS], "serial: cells drawn %s" % serial)
 check(len(mpi) == ranks and min(mpi) > 0 and sum(mpi) == CELLS,
       "%d ranks: cells drawn per rank %s (sum %d of %d)" % (ranks, mpi, sum(mpi), CELLS))
 if not checks.failures:
-    a, b = load(serial_png), load(mpi_png)
+    a, b = S.png_rgb(serial_png), S.png_rgb(mpi_png)
     stats = difference(a, b)
     check(close(stats), "%d ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off by > 2 "
           "(tolerance %d, %.2f, %.0f%%)" % (ranks, stats[0], stats[1], 100 * stats[2], MAX_LEVELS,
@@ -102,7 +92,7 @@ if with_volume:
     vs, vm, vs_png, vm_png = render("Volume", ranks)
     check(len(vm) == ranks, "stock Volume: %d ranks rendered" % len(vm))
     if len(vm) == ranks:
-        vstats = difference(load(vs_png), load(vm_png))
+        vstats = difference(S.png_rgb(vs_png), S.png_rgb(vm_png))
         print("info: stock Volume, %d ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off "
               "by > 2" % (ranks, vstats[0], vstats[1], 100 * vstats[2]))
 sys.exit(checks.finish())

@@ -13,18 +13,11 @@ import numpy as np
 import ppi_scenes as S
 from ppi_check import Checks
 
-COOL_TO_WARM = [(0.0, 0.231373, 0.298039, 0.752941), (0.5, 0.865003, 0.865003, 0.865003),
-                (1.0, 0.705882, 0.0156863, 0.14902)]
 checks = Checks()
 check = checks.check
 grid = S.wavelet(13)
 for space, split in (("RGB", True), ("Diverging", False)):
-    prop = S.wavelet_property(unit_distance=1.0)
-    cmap = prop.GetRGBTransferFunction(0)
-    cmap.RemoveAllPoints()
-    for t, r, g, b in COOL_TO_WARM:
-        cmap.AddRGBPoint(37 + 240 * t, r, g, b)
-    getattr(cmap, "SetColorSpaceTo" + space)()
+    prop = S.wavelet_colour_map(S.COOL_TO_WARM, space)
     mapper = S.vtkPartialPreIntegrationMapper()
     sc = S.Scene(grid, prop, mapper, size=(160, 120))
     sc.default_view()

@@ -47,6 +47,27 @@ def wavelet(n=21):
     return tetra.GetOutput()
 
 
+# ParaView's default colour map, "Cool to Warm" (its preset: Diverging space), over [0, 1]
+COOL_TO_WARM = [(0.0, 0.231373, 0.298039, 0.752941), (0.5, 0.865003, 0.865003, 0.865003),
+                (1.0, 0.705882, 0.0156863, 0.14902)]
+
+
+def wavelet_colour_map(nodes, space="RGB", scale="linear", unit_distance=1.0):
+    """wavelet_property with its colour function replaced: `nodes` (t, r, g, b)
+    over t in [0, 1] mapped onto the wavelet's range 37..277, interpolated in
+    colour space `space` ("RGB", "Diverging", "Lab", ...) on scale `scale`
+    ("linear" or "log10")."""
+    prop = wavelet_property(unit_distance)
+    cmap = prop.GetRGBTransferFunction(0)
+    cmap.RemoveAllPoints()
+    for t, r, g, b in nodes:
+        cmap.AddRGBPoint(37 + 240 * t, r, g, b)
+    getattr(cmap, "SetColorSpaceTo" + space)()
+    if scale == "log10":
+        cmap.SetScaleToLog10()
+    return prop
+
+
 def wavelet_property(unit_distance=1.0):
     """The default scene's transfer function (same as Testing/Cxx/ppiTestScenes.h)."""
     prop = vtk.vtkVolumeProperty()
@@ -240,6 +261,27 @@ def simple_property(opacity_values=((0.0, 0.3), (1.0, 0.3)), unit_distance=0.5):
     return prop
 
 
+def extract_cells(grid, ids):
+    """A copy of grid's cells `ids` (a vtkIdList) as a vtkUnstructuredGrid."""
+    extract = vtk.vtkExtractCells()
+    extract.SetInputData(grid)
+    extract.SetCellList(ids)
+    extract.Update()
+    out = vtk.vtkUnstructuredGrid()
+    out.DeepCopy(extract.GetOutput())
+    return out
+
+
+def png_rgb(path):
+    """A PNG's RGB as an int array (rows x columns x 3, row 0 at the bottom)."""
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
+
+
 def nonconvex_mesh(n_points=2000, seed=7):
     """random_mesh with a tunnel carved through it (cells whose centre lies in a
     cylinder along y, for y > 0.25): a non-convex mesh whose rays leave and re-enter."""
@@ -252,13 +294,7 @@ def nonconvex_mesh(n_points=2000, seed=7):
             centre[k] = sum(pts.GetPoint(j)[k] for j in range(4)) / 4.0
         if not ((centre[0] - 0.5) ** 2 + (centre[2] - 0.5) ** 2 < 0.06 and centre[1] > 0.25):
             keep.InsertNextId(c)
-    extract = vtk.vtkExtractCells()
-    extract.SetInputData(grid)
-    extract.SetCellList(keep)
-    extract.Update()
-    out = vtk.vtkUnstructuredGrid()
-    out.DeepCopy(extract.GetOutput())
-    return out
+    return extract_cells(grid, keep)
 
 
 def without_cells(grid, fraction, seed=1):
@@ -269,13 +305,7 @@ def without_cells(grid, fraction, seed=1):
     keep = vtk.vtkIdList()
     for c in kept if len(kept) else [0]:
         keep.InsertNextId(int(c))
-    extract = vtk.vtkExtractCells()
-    extract.SetInputData(grid)
-    extract.SetCellList(keep)
-    extract.Update()
-    out = vtk.vtkUnstructuredGrid()
-    out.DeepCopy(extract.GetOutput())
-    return out
+    return extract_cells(grid, keep)
 
 
 def footprint_edge_distance(grid, camera, width, height, pixels):
@@ -317,12 +347,7 @@ def eye_plane_edge_distance(grid, camera, width, height, pixels):
     An edge with one corner behind the eye projects onto the line through both
     projections (lines stay lines), with both in front onto their segment."""
     conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
-    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
-    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
-    pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
-    h = np.c_[pts, np.ones(len(pts))] @ M.T
-    w = h[:, 3]
-    xy = (h[:, :2] / np.where(w == 0, 1e-300, w)[:, None] + 1.0) * 0.5 * np.array([width, height]) - 0.5
+    xy, w = _pixels_and_w(grid, camera, width, height)
     cells = conn[(w[conn] <= 0).any(axis=1)]
     out = []
     for j, i in pixels:
@@ -390,8 +415,7 @@ def isosurface_edge_distance(grid, camera, width, height, values, pixels):
     centre to the nearest curve (a segment per face) along which the
     isosurface of one of `values` of the point scalars meets a cell face, in
     the image the reference renders with `camera` at width x height."""
-    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
-    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+    M = _clip_matrix(camera, width, height)
     pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
     scalars = vtk_to_numpy(grid.GetPointData().GetScalars()).astype(np.float64)
     tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
@@ -783,12 +807,23 @@ def _projected_corners(grid, camera, width, height):
     conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray())
     if grid.GetCells().GetOffsetsArray().GetNumberOfTuples() - 1 != len(conn) // 4:
         raise ValueError("tetrahedra only")
+    return _pixels_and_w(grid, camera, width, height)[0][conn.reshape(-1, 4)]
+
+
+def _clip_matrix(camera, width, height):
+    """The camera's model-to-clip matrix for a width x height image (numpy 4x4)."""
     m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
-    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+    return np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+
+
+def _pixels_and_w(grid, camera, width, height):
+    """Each point in pixels (points x 2, pixel centres at integers) and its clip
+    w (behind the eye where w <= 0; its pixels are then the mirrored projection)."""
     pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
-    h = np.c_[pts, np.ones(len(pts))] @ M.T
-    xy = (h[:, :2] / h[:, 3:4] + 1.0) * 0.5 * np.array([width, height]) - 0.5
-    return xy[conn.reshape(-1, 4)]
+    h = np.c_[pts, np.ones(len(pts))] @ _clip_matrix(camera, width, height).T
+    w = h[:, 3]
+    xy = (h[:, :2] / np.where(w == 0, 1e-300, w)[:, None] + 1.0) * 0.5 * np.array([width, height]) - 0.5
+    return xy, w
 
 
 def overlap_pixels(grid, camera, width, height, entry_ties=False):
@@ -799,8 +834,7 @@ def overlap_pixels(grid, camera, width, height, entry_ties=False):
     pixels where two overlapping segments begin at the same point (a cell
     folded over its neighbour, entered through their shared face): there the
     reference's order of the two is left to rounding."""
-    m = camera.GetCompositeProjectionTransformMatrix(width / float(height), -1, 1)
-    M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+    M = _clip_matrix(camera, width, height)
     inv = np.linalg.inv(M)
     pts = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
     tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
