@@ -58,6 +58,17 @@ def meshes(data):
             if name in ("bluntfin", "combustor", "spx", "disk_out_ref")}
     for name, (build, prop, (az, el, dolly)) in real.items():
         out.append((name, build, prop, [(az, el, dolly), (az + 110, el - 40, dolly), (az + 200, el + 35, dolly)]))
+    # a crushed can (339 of 28800 cells inverted) as ParaView first shows it:
+    # the first array and the first vector by Magnitude, Cool to Warm
+    if os.path.exists(os.path.join(data, "can.vtu")):
+        import bench_paraview_defaults as D
+        def can(array):
+            grid = D.vtu(data, "can.vtu")
+            grid.GetPointData().SetActiveScalars(array)
+            return grid
+        for array in ("GlobalNodeId", "DISPL"):
+            out.append(("can.vtu, %s" % array, lambda a=array: can(a),
+                        lambda a=array: S.paraview_default_property(can(a), a), D.VIEWS))
     return out
 
 
@@ -99,7 +110,8 @@ def measure(name, grid, prop, views, size, inverted=False):
             rows.append({"mesh": name, "view": v, "order": oname, "float_max": e["max"], "rms": e["rms"],
                          "over": e["over"], "ties": e["ties"], "cycles": cycles, "sort_s": float(np.median(sorts)),
                          "overlap_max": e.get("overlap_max"), "overlap_rms": e.get("overlap_rms"),
-                         "overlap_pixels": e.get("overlap_pixels"), "entry_ties": e.get("entry_ties")})
+                         "overlap_pixels": e.get("overlap_pixels"), "entry_ties": e.get("entry_ties"),
+                         "entry_tie_max": e.get("entry_tie_max")})
         sc.volume.SetMapper(pt)
         sc.window.Render()
         rgb, _ = sc.rgb()
@@ -131,6 +143,7 @@ def table(rows):
             lines.append("| %s | %s, where cells overlap | %s | %s | (%s px, %s entry ties) | | |" % (
                 mesh, order, scale("overlap_max"), scale("overlap_rms"), fmt("overlap_pixels", "%d"),
                 fmt("entry_ties", "%d")))
+            lines.append("| %s | %s, at entry ties | %s | | | | |" % (mesh, order, scale("entry_tie_max")))
     return "\n".join(lines)
 
 

@@ -12,7 +12,6 @@ import argparse
 import os
 import sys
 
-import numpy as np
 import vtk
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -28,30 +27,6 @@ def vtu(data, name):
     r.SetFileName(os.path.join(data, name))
     r.Update()
     return B.tetrahedralize(r.GetOutput())
-
-
-def default_property(grid, array, component):
-    values = grid.GetPointData().GetArray(array)
-    lo, hi = values.GetRange(component)
-    prop = vtk.vtkVolumeProperty()
-    ctf = vtk.vtkColorTransferFunction()
-    for t, r, g, b in S.COOL_TO_WARM:
-        ctf.AddRGBPoint(lo + t * (hi - lo), r, g, b)
-    ctf.SetColorSpaceToDiverging()
-    if values.GetNumberOfComponents() > 1:
-        ctf.SetVectorModeToMagnitude()
-    pwf = vtk.vtkPiecewiseFunction()
-    pwf.AddPoint(lo, 0.0)
-    pwf.AddPoint(hi, 1.0)
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(pwf)
-    # ParaView's default unit distance: the mean cell edge (about), here the
-    # bounds' diagonal over the cube root of the cell count
-    b = grid.GetBounds()
-    diagonal = np.sqrt(sum((b[2 * i + 1] - b[2 * i]) ** 2 for i in range(3)))
-    prop.SetScalarOpacityUnitDistance(diagonal / grid.GetNumberOfCells() ** (1 / 3.0))
-    prop.SetInterpolationTypeToLinear()
-    return prop
 
 
 def main():
@@ -75,7 +50,7 @@ def main():
         picks = [a for a in arrays if pd.GetArray(a).GetNumberOfComponents() == 1][:1] + \
                 [a for a in arrays if pd.GetArray(a).GetNumberOfComponents() == 3][:1]
         for array in picks:
-            prop = default_property(grid, array, -1 if pd.GetArray(array).GetNumberOfComponents() > 1 else 0)
+            prop = S.paraview_default_property(grid, array)
             mapper = S.vtkPartialPreIntegrationMapper()
             mapper.SetScalarModeToUsePointFieldData()
             mapper.SelectScalarArray(array)

@@ -90,7 +90,10 @@ struct Hit
   int64_t Tet;
   bool operator<(const Hit& o) const
   {
-    return this->Pixel != o.Pixel ? this->Pixel < o.Pixel : this->TIn < o.TIn;
+    // along the ray by midpoint: the entry order wherever segments are apart
+    // (every ray through a valid mesh), and a defined one where inverted
+    // cells overlap (ppi::TetNeighbors)
+    return this->Pixel != o.Pixel ? this->Pixel < o.Pixel : this->TIn + this->TOut < o.TIn + o.TOut;
   }
 };
 

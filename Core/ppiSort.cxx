@@ -175,11 +175,22 @@ void TetNeighbors(
         static_cast<double>(g0[0]) * g1[0] + static_cast<double>(g0[1]) * g1[1] +
             static_cast<double>(g0[2]) * g1[2] >
           0;
-      neighbors[faces[i].Slot] = folded ? -2 : static_cast<int32_t>(faces[i + 1].Slot / 4);
-      neighbors[faces[i + 1].Slot] = folded ? -2 : static_cast<int32_t>(faces[i].Slot / 4);
+      const int32_t c0 = static_cast<int32_t>(faces[i].Slot / 4);
+      const int32_t c1 = static_cast<int32_t>(faces[i + 1].Slot / 4);
+      neighbors[faces[i].Slot] = folded ? -2 - c1 : c1;
+      neighbors[faces[i + 1].Slot] = folded ? -2 - c0 : c0;
     }
     i = j;
   }
+}
+
+namespace
+{
+/// The cell across a face: the neighbour, also when folded over it; -1 for none.
+int32_t Neighbor(int32_t code)
+{
+  return code < -1 ? -2 - code : code;
+}
 }
 
 size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbors,
@@ -200,14 +211,16 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   {
     this->Rank[priority[r]] = static_cast<uint32_t>(r);
   }
-  // edges: cell -> the neighbours in front of it (the eye is outside their shared face)
+  // edges: cell -> the neighbours in front of it (the eye is outside their
+  // shared face); soft ones between cells folded over each other, the first
+  // to give way in a cycle
   this->InDegree.assign(n, 0);
   this->Behind.assign(n, 0);
   for (size_t c = 0; c < n; ++c)
   {
     for (int k = 0; k < 4; ++k)
     {
-      const int32_t nb = neighbors[4 * c + k];
+      const int32_t nb = Neighbor(neighbors[4 * c + k]);
       if (nb < 0)
       {
         continue;
@@ -216,7 +229,11 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
       const double side = perspective
         ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
         : -(g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
-      if (side < 0)
+      // across a face, the neighbour is in front where the eye is on its side;
+      // folded over each other (the face says nothing), the one the priority
+      // (cell-centre) order puts in front: a soft edge, dropped first in a cycle
+      const bool front = neighbors[4 * c + k] >= 0 ? side < 0 : this->Rank[nb] > this->Rank[c];
+      if (front)
       {
         this->Behind[c] |= static_cast<uint8_t>(1u << k);
         ++this->InDegree[nb];
@@ -234,6 +251,7 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   order.clear();
   order.reserve(n);
   this->Heap.clear();
+  this->BeforeStart.clear(); // DropFoldedEdge's, made for this frame's pairs if needed
   auto later = [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; };
   size_t scan = 0;   // priority position: every free cell ahead of it is flagged free
   size_t oldest = 0; // priority position of the first cell not yet output
@@ -266,12 +284,21 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
     }
     else
     {
-      // a cycle (or a face-sharing inconsistency): release the farthest cell left
+      // stuck: every cell left waits on another, so the edges make a cycle.
+      // One of folded cells gives way where it has one (their order is the
+      // reference's on some rays only anyway: DropFoldedEdge); otherwise (a
+      // cycle of face links and boundary pairs, or a face-sharing
+      // inconsistency) the farthest cell left goes, and the cycle is counted
       while (this->InDegree[priority[oldest]] < 0)
       {
         ++oldest;
       }
-      c = priority[oldest];
+      uint32_t farthest = priority[oldest];
+      if (this->DropFoldedEdge(neighbors, pairs, priority[oldest], n, farthest))
+      {
+        continue; // the edge's cell may be free now: found by the scan or the heap
+      }
+      c = farthest;
       ++cycles;
     }
     if (this->InDegree[c] < 0)
@@ -284,7 +311,7 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
     {
       if (this->Behind[c] & (1u << k))
       {
-        const int32_t nb = neighbors[4 * c + k];
+        const int32_t nb = Neighbor(neighbors[4 * c + k]);
         if (this->InDegree[nb] > 0 && --this->InDegree[nb] == 0)
         {
           release(static_cast<uint32_t>(nb));
@@ -301,6 +328,99 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
     }
   }
   return cycles;
+}
+
+bool DepthSorter::DropFoldedEdge(
+  const int32_t* neighbors, bool pairs, uint32_t start, size_t n, uint32_t& farthest)
+{
+  // the cells drawn before each (boundary pairs reversed), built once a frame
+  if (pairs && this->BeforeStart.empty())
+  {
+    this->BeforeStart.assign(n + 1, 0);
+    for (uint32_t e = 0; e < this->After.size(); ++e)
+    {
+      ++this->BeforeStart[this->After[e] + 1];
+    }
+    std::partial_sum(this->BeforeStart.begin(), this->BeforeStart.end(), this->BeforeStart.begin());
+    this->Before.resize(this->After.size());
+    this->Cursor.assign(this->BeforeStart.begin(), this->BeforeStart.end() - 1);
+    for (size_t b = 0; b < n; ++b)
+    {
+      for (uint32_t e = this->AfterStart[b]; e < this->AfterStart[b + 1]; ++e)
+      {
+        this->Before[this->Cursor[this->After[e]]++] = static_cast<uint32_t>(b);
+      }
+    }
+  }
+  // walk back from start along edges from cells not yet drawn until a cell
+  // comes round again: the cycle; each step (cell, face of the cell before it
+  // or -1 for a pair)
+  ++this->Walk;
+  if (this->Walked.size() != n)
+  {
+    this->Walked.assign(n, 0);
+  }
+  this->Path.clear();
+  uint32_t c = start;
+  while (this->Walked[c] != this->Walk)
+  {
+    this->Walked[c] = this->Walk;
+    int32_t from = -1, face = -1;
+    for (int k = 0; k < 4 && from < 0; ++k)
+    {
+      const int32_t nb = Neighbor(neighbors[4 * c + k]);
+      if (nb < 0 || this->InDegree[nb] < 0)
+      {
+        continue;
+      }
+      for (int j = 0; j < 4; ++j)
+      {
+        if ((this->Behind[nb] & (1u << j)) &&
+          Neighbor(neighbors[4 * nb + j]) == static_cast<int32_t>(c))
+        {
+          from = nb;
+          face = j;
+        }
+      }
+    }
+    for (uint32_t e = pairs ? this->BeforeStart[c] : 0;
+         from < 0 && pairs && e < this->BeforeStart[c + 1]; ++e)
+    {
+      if (this->InDegree[this->Before[e]] >= 0)
+      {
+        from = static_cast<int32_t>(this->Before[e]);
+      }
+    }
+    if (from < 0)
+    {
+      return false; // an inconsistency: the counts say otherwise (farthest: start)
+    }
+    this->Path.push_back({ static_cast<uint32_t>(from), face, c });
+    c = static_cast<uint32_t>(from);
+  }
+  // the cycle is the path from c's first visit on; drop a folded edge of it
+  bool inCycle = false;
+  for (const Step& step : this->Path)
+  {
+    inCycle = inCycle || step.To == c;
+    if (inCycle && this->Rank[step.To] < this->Rank[farthest])
+    {
+      farthest = step.To;
+    }
+    if (inCycle && step.Face >= 0 && neighbors[4 * step.From + step.Face] < -1)
+    {
+      this->Behind[step.From] &= static_cast<uint8_t>(~(1u << step.Face));
+      if (--this->InDegree[step.To] == 0)
+      {
+        // the scan has passed every cell: the heap must hold it
+        this->Heap.push_back(step.To);
+        std::push_heap(this->Heap.begin(), this->Heap.end(),
+          [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; });
+      }
+      return true;
+    }
+  }
+  return false;
 }
 }
 
@@ -467,12 +587,13 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
   // Delaunay: across each face link, the far corner outside the cell's circumsphere
   this->MeshCells = n;
   this->Delaunay = true;
+  this->Folded = std::any_of(neighbors, neighbors + 4 * n, [](int32_t nb) { return nb < -1; });
   for (size_t c = 0; c < n && this->Delaunay; ++c)
   {
     for (int k = 0; k < 4 && this->Delaunay; ++k)
     {
       const int32_t nb = neighbors[4 * c + k];
-      this->Delaunay = nb != -2; // an inverted cell
+      this->Delaunay = nb > -2; // not an inverted cell
       if (nb < 0 || static_cast<size_t>(nb) < c)
       {
         continue;

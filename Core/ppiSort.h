@@ -16,9 +16,9 @@ namespace ppi
 /**
  * The cell across each face (face k opposite corner k) of each tetrahedron,
  * -1 on the boundary (or where more than two cells share a face). With
- * planes (16 floats per cell, the barycentric half-spaces): -2 where the two
- * cells lie on the same side of their shared face (one is inverted: they
- * overlap, and the face says nothing of their order).
+ * planes (16 floats per cell, the barycentric half-spaces): -2 - m where the
+ * two cells (this one and m) lie on the same side of their shared face (one is
+ * inverted: they overlap, and the face says nothing of their order).
  */
 void TetNeighbors(
   const uint32_t* tets, size_t n, std::vector<int32_t>& neighbors, const float* planes = nullptr);
@@ -54,12 +54,14 @@ public:
    * through. Among the cells free to go next, the first in the priority order
    * goes first: SortPower's on a non-convex Delaunay mesh (a correct
    * visibility order of its own, so right also where nothing else decides),
-   * Sort's (centroids) otherwise. Exact where that relation is acyclic and
-   * cells do not overlap; cycles are broken in priority order. planes: 16 floats per cell, the
-   * barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face
-   * k is opposite corner k); neighbors: 4 per cell (TetNeighbors); centroids
-   * and spheres as Sort and SortPower take them. Returns the number of cycles
-   * that had to be broken.
+   * Sort's (centroids) otherwise. Cells folded over each other (inverted:
+   * TetNeighbors) are linked in priority order by soft edges. Exact where
+   * the relation is acyclic and cells do not overlap. Where the order is stuck,
+   * the cycle is walked: a soft edge of it gives way if it has one, otherwise
+   * its farthest cell in priority order goes (and counts as a cycle broken). planes: 16 floats per
+   * cell, the barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face k is
+   * opposite corner k); neighbors: 4 per cell (TetNeighbors); centroids and spheres as Sort and
+   * SortPower take them. Returns the number of cycles that had to be broken.
    */
   size_t SortTopological(const float* planes, const int32_t* neighbors, const float* centroids,
     const double* spheres, size_t n, const double eye[3], const double direction[3],
@@ -105,6 +107,7 @@ private:
   size_t BoundaryCells = 0; // the mesh SetMesh saw, if its boundary is not convex
   size_t MeshCells = 0;     // the mesh SetMesh saw
   bool Delaunay = false;
+  bool Folded = false; // some cells are folded over their neighbours (TetNeighbors)
   // per view: projected boundary faces, their bins, and the pairs' cells:
   // cell c is drawn before After[AfterStart[c]..AfterStart[c + 1])
   struct Flat // a face on the screen: up to 4 corners (perspective: its part in front of the eye)
@@ -127,6 +130,18 @@ private:
   std::vector<Binned> BinFaces;
   std::vector<uint32_t> Entry, Exit, BinStart, Stamp, Pairs, AfterStart, After;
   std::vector<int32_t> InDegree;
+  // a cycle's walk (DropFoldedEdge): the pairs reversed, the cells met, the steps
+  bool DropFoldedEdge(
+    const int32_t* neighbors, bool pairs, uint32_t start, size_t n, uint32_t& farthest);
+  std::vector<uint32_t> BeforeStart, Before, Cursor, Walked;
+  uint32_t Walk = 0;
+  struct Step
+  {
+    uint32_t From;
+    int32_t Face; // From's face towards To; -1: a boundary pair
+    uint32_t To;
+  };
+  std::vector<Step> Path;
   std::vector<uint8_t> Behind; // per cell: bit k set if the neighbour across face k is in front
   std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;
 };

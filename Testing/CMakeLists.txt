@@ -38,6 +38,8 @@ set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABEL
 foreach (case IN ITEMS U S U-inverted S-inverted)
   ppi_add_python_test(TestFoldedShells.${case} TestFoldedShells.py ${case})
 endforeach ()
+# ... and a real one, crushed with inverted cells
+ppi_add_python_test(TestFoldedShells.can TestFoldedShells.py can "${PPI_DATA_DIR}/can.vtu")
 ppi_add_python_test(TestFuzz TestFuzz.py 200)
 # more seeds: every pixel within 1/1024 must hold on any seed, not one
 foreach (seed IN ITEMS 99 31337 4242)

@@ -9,16 +9,23 @@ not order their runs.
 CASE U-inverted / S-inverted: the same with 2% of the interior nodes pushed
 across the next layer, so that cells are inverted and overlap their
 neighbours. The reference composites each cell's segment whole, in the order
-the ray enters the cells, which no one order of whole cells need match for
-every ray: where cells overlap, the error must stay within the measured
-bound; where two overlapping cells are entered at the same point (a cell
-folded over its neighbour, entered through their shared face) the
-reference's order of the two is left to rounding, and those pixels (entry
-ties) have a bound of their own. Elsewhere every pixel within 1/1024; and,
-entry ties apart, the max and the rms error must not exceed the cell-centre
-order's.
+of the segments' midpoints along the ray (the entry order wherever segments
+are apart), which no one order of whole cells need match for every ray:
+where cells overlap, the error must stay within the measured bound; where two
+overlapping cells are entered at the same point (a cell folded over its
+neighbour, entered through their shared face: entry ties) the order of whole
+cells matches it on some rays only, and those pixels have a bound of their
+own. Elsewhere every pixel within 1/1024; and, entry ties apart, the max and
+the rms error must not exceed the cell-centre order's.
+
+CASE can FILE: the same checks on a real deformed mesh, ../shared/data's
+can.vtu (a crushed can, 339 of its 28800 tetrahedra inverted), as ParaView
+first shows it (ppi_scenes.paraview_default_property) by its first scalar
+and its first vector (Magnitude), three views; where cells overlap, entry
+ties apart, within 1/1024 or the cell-centre order's error there.
 
 Usage: TestFoldedShells.py U|S|U-inverted|S-inverted [SORT MODE]
+       TestFoldedShells.py can FILE [SORT MODE]
 (SORT MODE 0, 1, 2: centroid, power distance, topological; default: the mapper's)"""
 import sys
 
@@ -28,27 +35,57 @@ import ppi_scenes as S
 from ppi_check import Checks
 
 case = sys.argv[1]
-shape, inverted = case.split("-")[0], case.endswith("-inverted")
+args = sys.argv[2:]
 BOUND = 1 / 1024.0
-OVERLAP_BOUND = 2 / 1024.0  # measured worst 1.37/1024
-ENTRY_TIE_BOUND = 16 / 1024.0  # measured worst 13/1024
 W = H = 240
-VIEWS = [(0, 0, 1.3), (25, 35, 1.3), (80, 10, 1.2)]
-
 checks = Checks()
 check = checks.check
-grid = S.folded_shell(shape, nu=90, nv=16, nw=2, inverted=0.02 if inverted else 0.0)
+if case == "can":
+    import vtk
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(args.pop(0))
+    tets = vtk.vtkDataSetTriangleFilter()
+    tets.SetInputConnection(reader.GetOutputPort())
+    tets.TetrahedraOnlyOn()
+    tets.Update()
+    grid = vtk.vtkUnstructuredGrid()
+    grid.DeepCopy(tets.GetOutput())
+    pd = grid.GetPointData()
+    # the first scalar array (ParaView colours by the first) and the first vector
+    arrays = [next(pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())
+                   if pd.GetArray(i).GetNumberOfComponents() == n) for n in (1, 3)]
+    inverted = True
+    OVERLAP_BOUND = None  # 1/1024 or the cell-centre order's there (below)
+    # measured worst 52.2/1024 (the cell-centre order's there: 18.3/1024): no one order of whole
+    # cells matches the reference on these rays, and this is where the default order is
+    # still worse than the cell-centre order (issue 18)
+    ENTRY_TIE_BOUND = 64 / 1024.0
+    VIEWS = [(30, 20, 1.2), (120, -10, 1.3), (250, 60, 1.1)]
+else:
+    shape, inverted = case.split("-")[0], case.endswith("-inverted")
+    OVERLAP_BOUND = 2 / 1024.0  # measured worst 1.37/1024
+    ENTRY_TIE_BOUND = 16 / 1024.0  # measured worst 5.1/1024 (13/1024 before the folded links)
+    VIEWS = [(0, 0, 1.3), (25, 35, 1.3), (80, 10, 1.2)]
+    grid = S.folded_shell(shape, nu=90, nv=16, nw=2, inverted=0.02 if inverted else 0.0)
+    arrays = [None]
 volumes = S.signed_volumes(grid)
 check(((volumes < 0).sum() > 0) == inverted,
-      "%s shell: %d tetrahedra, %d inverted" % (shape, grid.GetNumberOfCells(), (volumes < 0).sum()))
+      "%s: %d tetrahedra, %d inverted" % (case, grid.GetNumberOfCells(), min((volumes < 0).sum(), (volumes > 0).sum())))
 mapper = S.vtkPartialPreIntegrationMapper()
-if len(sys.argv) > 2:
-    mapper.SetDepthSortMode(int(sys.argv[2]))
+if args:
+    mapper.SetDepthSortMode(int(args[0]))
 centroid = S.vtkPartialPreIntegrationMapper()
 centroid.SetDepthSortModeToCentroid()
 centroid.SetInputData(grid)
-sc = S.Scene(grid, S.folded_property(), mapper, size=(W, H))
-for azimuth, elevation, dolly in VIEWS:
+scenes = {}
+for array, (azimuth, elevation, dolly) in [(a, v) for a in arrays for v in VIEWS]:
+    if array not in scenes:
+        if array:
+            grid.GetPointData().SetActiveScalars(array)
+            grid.Modified()
+        prop = S.paraview_default_property(grid, array) if array else S.folded_property()
+        scenes[array] = S.Scene(grid, prop, mapper, size=(W, H))
+    sc = scenes[array]
     sc.volume.SetMapper(mapper)
     sc.default_view(azimuth, elevation, dolly)
     sc.window.Render()
@@ -56,22 +93,23 @@ for azimuth, elevation, dolly in VIEWS:
     exact = sc.exact()
     overlap = S.overlap_pixels(grid, sc.camera, W, H, entry_ties=True) if inverted else None
     e = S.float_errors(image, exact, grid, sc.camera, BOUND, overlap=overlap)
-    view = "view (%g, %g): " % (azimuth, elevation)
+    view = "%sview (%g, %g): " % (array + ", " if array else "", azimuth, elevation)
     check(e["max"] <= BOUND and e["over"] == 0,
           view + "every pixel within 1/1024: max %.3g/1024, %d over" % (1024 * e["max"], e["over"]))
     check(e["ties"] <= 0.01 * e["covered"], view + "pixels only one covers %d of %d covered" % (e["ties"], e["covered"]))
     print("   cycles broken: %d" % mapper.GetLastSortCycles())
     if inverted:
         tied = overlap[1] & (image[..., 3] > 0) & (exact[..., 3] > 0)
-        check(e["overlap_max"] <= OVERLAP_BOUND,
-              view + "where cells overlap (%d px), entry ties apart: max %.3g/1024 (bound %.3g/1024)" % (
-                  e["overlap_pixels"], 1024 * e["overlap_max"], 1024 * OVERLAP_BOUND))
         sc.volume.SetMapper(centroid)
         sc.mapper = centroid
         sc.window.Render()
         other = sc.float_image()
         c = S.float_errors(other, exact, grid, sc.camera, BOUND, overlap=overlap)
         sc.mapper = mapper
+        bound = OVERLAP_BOUND if OVERLAP_BOUND is not None else max(BOUND, c["overlap_max"])
+        check(e["overlap_max"] <= bound,
+              view + "where cells overlap (%d px), entry ties apart: max %.3g/1024 (bound %.3g/1024)" % (
+                  e["overlap_pixels"], 1024 * e["overlap_max"], 1024 * bound))
         worst = [float(np.abs(a - exact).max(axis=2)[tied].max(initial=0)) for a in (image, other)]
         check(worst[0] <= ENTRY_TIE_BOUND, view + "entry ties (%d px): max %.3g/1024 (bound %.3g/1024; "
               "the cell-centre order's %.3g/1024)" % (tied.sum(), 1024 * worst[0], 1024 * ENTRY_TIE_BOUND,

@@ -261,6 +261,34 @@ def simple_property(opacity_values=((0.0, 0.3), (1.0, 0.3)), unit_distance=0.5):
     return prop
 
 
+def paraview_default_property(grid, array):
+    """What ParaView first shows for point array `array` of grid: Cool to
+    Warm (Diverging space) over its range (a vector's by Magnitude), the
+    default opacity ramp 0 to 1 over the range, a unit distance about the
+    mean cell edge (the bounds' diagonal over the cube root of the cell
+    count), linear interpolation."""
+    values = grid.GetPointData().GetArray(array)
+    vector = values.GetNumberOfComponents() > 1
+    lo, hi = values.GetRange(-1 if vector else 0)
+    prop = vtk.vtkVolumeProperty()
+    ctf = vtk.vtkColorTransferFunction()
+    for t, r, g, b in COOL_TO_WARM:
+        ctf.AddRGBPoint(lo + t * (hi - lo), r, g, b)
+    ctf.SetColorSpaceToDiverging()
+    if vector:
+        ctf.SetVectorModeToMagnitude()
+    pwf = vtk.vtkPiecewiseFunction()
+    pwf.AddPoint(lo, 0.0)
+    pwf.AddPoint(hi, 1.0)
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(pwf)
+    b = grid.GetBounds()
+    diagonal = np.sqrt(sum((b[2 * i + 1] - b[2 * i]) ** 2 for i in range(3)))
+    prop.SetScalarOpacityUnitDistance(diagonal / grid.GetNumberOfCells() ** (1 / 3.0))
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
 def extract_cells(grid, ids):
     """A copy of grid's cells `ids` (a vtkIdList) as a vtkUnstructuredGrid."""
     extract = vtk.vtkExtractCells()
@@ -383,8 +411,8 @@ def float_errors(img, exact, grid, camera, bound=1 / 1024.0, values=(), overlap=
     the crossing, or whether the ray crosses at all; a whole surface layer is
     then counted once more or once less): surface_ties. With `overlap`
     (overlap_pixels(..., entry_ties=True)), max and over leave out those
-    pixels; overlap_max is the error there but at entry ties, overlap_rms the
-    rms there."""
+    pixels; overlap_max is the error there but at entry ties, entry_tie_max
+    the error at those, overlap_rms the rms there."""
     h, w = img.shape[:2]
     diff = img.astype(np.float64) - exact
     d = np.abs(diff).max(axis=2)
@@ -407,6 +435,7 @@ def float_errors(img, exact, grid, camera, bound=1 / 1024.0, values=(), overlap=
         out["overlap_rms"] = float(np.sqrt((diff[overlap] ** 2).mean())) if overlap.any() else 0.0
         out["overlap_pixels"] = int(overlap.sum())
         out["entry_ties"] = int(tied.sum())
+        out["entry_tie_max"] = float(d[both & tied & ~tie].max(initial=0.0))
     return out
 
 
