@@ -59,7 +59,10 @@ struct View
 };
 
 /// Renders premultiplied RGBA (Width*Height*4 floats, row 0 at the bottom) over
-/// a transparent black background. threads <= 0: all hardware threads.
+/// a transparent black background. threads <= 0: all hardware threads. Each
+/// ray composites each cell's whole segment in the order of the segments'
+/// midpoints: the entry order wherever they are apart, a defined one where
+/// inverted cells overlap.
 /// surfaces (optional): isosurfaces of the point scalars, in the scalars'
 /// coordinates as tf's nodes, their lights' directions in world coordinates.
 void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
