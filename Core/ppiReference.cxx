@@ -51,15 +51,7 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
       const size_t j = tf.Interval(0.5 * (s0 + s1));
       const std::array<double, 4> front = tf.EvaluateIn(j, s0);
       const std::array<double, 4> back = tf.EvaluateIn(j, s1);
-      const double len = D * (cuts[k].first - cuts[k - 1].first);
-      const double transparency = 1.0 - rgba[3];
-      Segment seg{ 0, 0 };
-      for (int c = 0; c < 3; ++c)
-      {
-        seg = IntegrateSegment(front[3], back[3], len, front[c], back[c]);
-        rgba[c] += transparency * seg.Color;
-      }
-      rgba[3] += transparency * seg.Alpha;
+      CompositeLinear(front, back, D * (cuts[k].first - cuts[k - 1].first), rgba);
     }
     if (cuts[k].second >= 0)
     {
@@ -81,6 +73,69 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
   }
 }
 
+void CompositeLinear(
+  const std::array<double, 4>& front, const std::array<double, 4>& back, double D, double rgba[4])
+{
+  if (!(D > 0) || rgba[3] >= 1.0)
+  {
+    return;
+  }
+  const double transparency = 1.0 - rgba[3];
+  Segment seg{ 0, 0 };
+  for (int c = 0; c < 3; ++c)
+  {
+    seg = IntegrateSegment(front[3], back[3], D, front[c], back[c]);
+    rgba[c] += transparency * seg.Color;
+  }
+  rgba[3] += transparency * seg.Alpha;
+}
+
+void CompositeSegment2(const TransferFunction& colour, const TransferFunction& opacity, double cF,
+  double cB, double oF, double oB, double D, double rgba[4])
+{
+  if (!(D > 0) || rgba[3] >= 1.0)
+  {
+    return;
+  }
+  // the parts' bounds in segment parameter lambda in [0, 1]: where either
+  // scalar crosses one of its function's nodes
+  std::vector<double> cuts = { 0.0, 1.0 };
+  const auto crossings = [&cuts](const TransferFunction& tf, double front, double back)
+  {
+    const double lo = std::min(front, back), hi = std::max(front, back);
+    for (size_t i = 0; front != back && i < tf.Nodes.size(); ++i)
+    {
+      if (tf.Nodes[i] > lo && tf.Nodes[i] < hi)
+      {
+        cuts.push_back((tf.Nodes[i] - front) / (back - front));
+      }
+    }
+  };
+  crossings(colour, cF, cB);
+  crossings(opacity, oF, oB);
+  std::sort(cuts.begin(), cuts.end());
+  // a function's value at both ends of a part, by the line of the interval
+  // the part lies in (its middle's), the scalar exact at the segment's ends
+  const auto ends = [](const TransferFunction& tf, double front, double back, double l0, double l1,
+                      std::array<double, 4>& v0, std::array<double, 4>& v1)
+  {
+    const double s0 = l0 == 0.0 ? front : front + l0 * (back - front);
+    const double s1 = l1 == 1.0 ? back : front + l1 * (back - front);
+    const size_t j = tf.Interval(0.5 * (s0 + s1));
+    v0 = tf.EvaluateIn(j, s0);
+    v1 = tf.EvaluateIn(j, s1);
+  };
+  for (size_t k = 1; k < cuts.size(); ++k)
+  {
+    std::array<double, 4> c0, c1, o0, o1;
+    ends(colour, cF, cB, cuts[k - 1], cuts[k], c0, c1);
+    ends(opacity, oF, oB, cuts[k - 1], cuts[k], o0, o1);
+    const std::array<double, 4> front = { c0[0], c0[1], c0[2], o0[3] };
+    const std::array<double, 4> back = { c1[0], c1[1], c1[2], o1[3] };
+    CompositeLinear(front, back, D * (cuts[k] - cuts[k - 1]), rgba);
+  }
+}
+
 namespace
 {
 struct Hit
@@ -88,6 +143,7 @@ struct Hit
   int64_t Pixel;
   double TIn, TOut, SIn, SOut;
   int64_t Tet;
+  std::array<double, 4> VIn, VOut; // Mesh::Values at entry and exit (dependent layouts)
   bool operator<(const Hit& o) const
   {
     return this->Pixel != o.Pixel ? this->Pixel < o.Pixel : this->TIn < o.TIn;
@@ -153,8 +209,20 @@ void Transform(const double m[16], const double p[4], double out[4])
 }
 
 void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
-  std::vector<float>& rgba, int threads, const Isosurfaces* surfaces)
+  std::vector<float>& rgba, int threads, const Isosurfaces* surfaces,
+  const TransferFunction* opacity)
 {
+  const Layout layout = mesh.Components;
+  const int nvalues = layout == Layout::RGBTau ? 4 : (layout == Layout::ColourOpacity ? 1 : 0);
+  if (layout != Layout::Scalar)
+  {
+    surfaces = nullptr; // isosurfaces are of the one scalar
+  }
+  if (layout == Layout::ColourOpacity && !opacity)
+  {
+    rgba.assign(static_cast<size_t>(std::max(0, view.Width)) * std::max(0, view.Height) * 4, 0.0f);
+    return;
+  }
   const int W = view.Width, H = view.Height;
   rgba.assign(static_cast<size_t>(W) * H * 4, 0.0f);
   if (W <= 0 || H <= 0 || mesh.NumberOfTets <= 0)
@@ -203,7 +271,12 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
     bool finiteField = mesh.CellScalars ? std::isfinite(mesh.Scalars[t]) : true;
     for (int k = 0; k < 4 && !mesh.CellScalars; ++k)
     {
-      finiteField = finiteField && std::isfinite(mesh.Scalars[ids[k]]);
+      finiteField =
+        finiteField && (layout == Layout::RGBTau || std::isfinite(mesh.Scalars[ids[k]]));
+      for (int c = 0; c < nvalues; ++c)
+      {
+        finiteField = finiteField && std::isfinite(mesh.Values[nvalues * ids[k] + c]);
+      }
     }
     if (!finiteField)
     {
@@ -353,22 +426,28 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
             {
               continue;
             }
-            double sIn, sOut;
+            double sIn = 0, sOut = 0;
+            std::array<double, 4> vIn = { 0, 0, 0, 0 }, vOut = { 0, 0, 0, 0 };
             if (mesh.CellScalars)
             {
               sIn = sOut = mesh.Scalars[t];
             }
             else
             {
-              sIn = sOut = 0;
               for (int q = 0; q < 4; ++q)
               {
-                const double s = mesh.Scalars[ids[q]];
+                const double s = layout == Layout::RGBTau ? 0.0 : mesh.Scalars[ids[q]];
                 sIn += s * (A[q] + tin * B[q]);
                 sOut += s * (A[q] + tout * B[q]);
+                for (int c = 0; c < nvalues; ++c)
+                {
+                  const double v = mesh.Values[nvalues * ids[q] + c];
+                  vIn[c] += v * (A[q] + tin * B[q]);
+                  vOut[c] += v * (A[q] + tout * B[q]);
+                }
               }
             }
-            hits.push_back({ static_cast<int64_t>(j) * W + i, tin, tout, sIn, sOut, t });
+            hits.push_back({ static_cast<int64_t>(j) * W + i, tin, tout, sIn, sOut, t, vIn, vOut });
           }
         }
       }
@@ -437,8 +516,20 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
                                         : (normalLength > 0 ? normal[c] / normalLength : toEye[c]);
             }
           }
-          CompositeSegment(tf, hits[h].SIn, hits[h].SOut, (hits[h].TOut - hits[h].TIn) * len, acc,
-            surfaces, normal, cellToEye);
+          const Hit& hit = hits[h];
+          const double D = (hit.TOut - hit.TIn) * len;
+          if (layout == Layout::ColourOpacity)
+          {
+            CompositeSegment2(tf, *opacity, hit.SIn, hit.SOut, hit.VIn[0], hit.VOut[0], D, acc);
+          }
+          else if (layout == Layout::RGBTau)
+          {
+            CompositeLinear(hit.VIn, hit.VOut, D, acc);
+          }
+          else
+          {
+            CompositeSegment(tf, hit.SIn, hit.SOut, D, acc, surfaces, normal, cellToEye);
+          }
         }
         for (int c = 0; c < 4; ++c)
         {

@@ -19,6 +19,7 @@
 #include "ppiIsosurface.h"
 #include "ppiTransferFunction.h"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -37,13 +38,37 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
   const Isosurfaces* surfaces = nullptr, const double normal[3] = nullptr,
   const double toEye[3] = nullptr);
 
+/// ColourOpacity layout (two scalars, vtkVolumeProperty's dependent
+/// components): the colour scalar goes from cF to cB along the segment, the
+/// opacity scalar from oF to oB, both linearly. Splits it at every node of
+/// colour in (cF, cB) and of opacity in (oF, oB), merged in ray order; on
+/// each part colour (colour's r, g, b) and attenuation (opacity's tau) are
+/// linear, and each part is integrated exactly, front to back.
+void CompositeSegment2(const TransferFunction& colour, const TransferFunction& opacity, double cF,
+  double cB, double oF, double oB, double D, double rgba[4]);
+
+/// RGBTau layout: colour and attenuation (r, g, b, tau) linear from front to
+/// back, one exact step.
+void CompositeLinear(
+  const std::array<double, 4>& front, const std::array<double, 4>& back, double D, double rgba[4]);
+
+/// What drives colour and attenuation at a point.
+enum class Layout
+{
+  Scalar,        ///< one scalar (Scalars) through tf's colour and attenuation
+  ColourOpacity, ///< colour from tf at Scalars, attenuation from the opacity function at Values
+  RGBTau         ///< r, g, b, tau per point (Values, 4 per point), linear across the cell
+};
+
 struct Mesh
 {
   const double* Points = nullptr; // xyz per point
   const int64_t* Tets = nullptr;  // 4 point ids per tetrahedron
   int64_t NumberOfTets = 0;
-  const double* Scalars = nullptr; // per point, or per tet if CellScalars
+  const double* Scalars = nullptr; // per point, or per tet if CellScalars (not RGBTau)
   bool CellScalars = false;
+  Layout Components = Layout::Scalar; // the layouts but Scalar: point data only
+  const double* Values = nullptr;     // ColourOpacity: 1 per point; RGBTau: 4 per point
 };
 
 /// The pixel grid and camera: rays through pixel centres from the near plane
@@ -61,9 +86,12 @@ struct View
 /// Renders premultiplied RGBA (Width*Height*4 floats, row 0 at the bottom) over
 /// a transparent black background. threads <= 0: all hardware threads.
 /// surfaces (optional): isosurfaces of the point scalars, in the scalars'
-/// coordinates as tf's nodes, their lights' directions in world coordinates.
+/// coordinates as tf's nodes, their lights' directions in world coordinates
+/// (Scalar layout only). opacity: the ColourOpacity layout's attenuation
+/// function of Values (tf then gives the colour of Scalars).
 void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
-  std::vector<float>& rgba, int threads = 0, const Isosurfaces* surfaces = nullptr);
+  std::vector<float>& rgba, int threads = 0, const Isosurfaces* surfaces = nullptr,
+  const TransferFunction* opacity = nullptr);
 }
 
 #endif

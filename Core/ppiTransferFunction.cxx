@@ -5,6 +5,16 @@
 
 namespace ppi
 {
+double TauFromOpacity(double opacity, double unitDistance, Attenuation convention)
+{
+  const double a = std::min(1.0, std::max(0.0, opacity));
+  if (convention == Attenuation::Linear)
+  {
+    return a / unitDistance;
+  }
+  return a >= 1.0 ? HUGE_VAL : -std::log1p(-a) / unitDistance;
+}
+
 std::vector<size_t> KeyNodes(
   const TransferFunction& tf, double colourTolerance, double tauTolerance)
 {

@@ -22,6 +22,16 @@ enum class Attenuation
   Logarithmic ///< tau = -ln(1 - opacity) / unit distance (image volume rendering)
 };
 
+/// The attenuation per unit length of an opacity in [0, 1] (clamped) over
+/// unitDistance: opacity / unitDistance (Linear) or -ln(1 - opacity) /
+/// unitDistance (Logarithmic; opacity 1 gives +inf). The one home of the
+/// conventions: transfer-function nodes and direct RGBA points use it.
+double TauFromOpacity(double opacity, double unitDistance, Attenuation convention);
+
+/// The largest attenuation the GPU is given (float); an infinite one becomes
+/// this (exp(-tau D) is 0 either way for any D the GPU resolves).
+constexpr double MaximumTau = 1e30;
+
 /// Piecewise-linear transfer function: colour and attenuation (per world unit)
 /// at sorted nodes, linear in between, clamped outside.
 struct TransferFunction

@@ -2,6 +2,7 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
@@ -21,17 +22,29 @@ bool SelectScalars(
   const int n = array->GetNumberOfComponents();
   vtkColorTransferFunction* ctf =
     property && property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0) : nullptr;
+  const std::string name = array->GetName() ? array->GetName() : "";
   if (n > 1 && property && !property->GetIndependentComponents())
   {
-    // VTK maps 2 dependent components to colour (0) and opacity (1), 4 to
-    // RGBA; rendering either by one component would be a wrong picture
-    error = "dependent components (vtkVolumeProperty IndependentComponents off; in ParaView "
-            "Use Separate Opacity Array, Map Scalars off or Multi Components Mapping) are not "
-            "supported: the array " +
-      std::string(array->GetName() ? array->GetName() : "") + " has " + std::to_string(n) +
-      " components. Turn IndependentComponents on (in ParaView: Map Scalars on, the other two "
-      "off) to render its magnitude or one component";
-    return false;
+    // VTK maps 2 dependent components to colour (0) and opacity (1), 4 to RGBA
+    if (n != 2 && n != 4)
+    {
+      error = "dependent components (vtkVolumeProperty IndependentComponents off; in ParaView "
+              "Map Scalars off or Multi Components Mapping) need 2 components (colour, opacity) "
+              "or 4 (RGBA): the array " +
+        name + " has " + std::to_string(n) +
+        ". Turn IndependentComponents on (in ParaView: Map Scalars on, Multi Components "
+        "Mapping off) to render its magnitude or one component";
+      return false;
+    }
+    if (n == 4 && array->GetDataType() != VTK_UNSIGNED_CHAR && array->GetDataType() != VTK_FLOAT)
+    {
+      error = "direct RGBA (4 dependent components) must be an unsigned char (0..255) or a float "
+              "(0..1) array: the array " +
+        name + " is " + array->GetDataTypeAsString();
+      return false;
+    }
+    selection.Dependent = n;
+    return true;
   }
   if (n == 1 || !ctf)
   {
@@ -47,8 +60,8 @@ bool SelectScalars(
       if (selection.Component < 0 || selection.Component >= n)
       {
         error = "component " + std::to_string(selection.Component) +
-          " (the colour function's VectorComponent) is not in the array " +
-          (array->GetName() ? array->GetName() : "") + " of " + std::to_string(n) + " components";
+          " (the colour function's VectorComponent) is not in the array " + name + " of " +
+          std::to_string(n) + " components";
         return false;
       }
       return true;
@@ -81,6 +94,25 @@ void ScalarValues(vtkDataArray* array, const ScalarSelection& selection,
     else
     {
       values[k] = array->GetComponent(i, selection.Component);
+    }
+  }
+}
+
+void RGBTauValues(
+  vtkDataArray* array, double unitDistance, Attenuation convention, std::vector<double>& values)
+{
+  const size_t count = static_cast<size_t>(array->GetNumberOfTuples());
+  const double scale = array->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+  values.resize(4 * count);
+  for (size_t i = 0; i < count; ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const double v = scale * array->GetComponent(static_cast<vtkIdType>(i), c);
+      const double clamped = std::isnan(v) ? v : std::min(1.0, std::max(0.0, v));
+      values[4 * i + c] = c < 3 || std::isnan(clamped)
+        ? clamped
+        : std::min(TauFromOpacity(clamped, unitDistance, convention), MaximumTau);
     }
   }
 }
@@ -312,7 +344,7 @@ void Refine(const PropertyFunction& f, double a, const Sample& fa, double b, con
 }
 
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
-  Attenuation convention, int maxSamples, TransferFunction& tf, std::string& error)
+  Attenuation convention, int maxSamples, TransferFunction& tf, std::string& error, Part part)
 {
   tf.Nodes.clear();
   tf.Values.clear();
@@ -329,12 +361,19 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
   }
   PropertyFunction f;
   const bool gray = property->GetColorChannels(0) == 1;
-  f.SetColor(gray ? nullptr : property->GetRGBTransferFunction(0));
-  f.Gray = gray ? property->GetGrayTransferFunction(0) : nullptr;
+  const bool colour = part != Part::Opacity;
+  f.SetColor(gray || !colour ? nullptr : property->GetRGBTransferFunction(0));
+  f.Gray = gray && colour ? property->GetGrayTransferFunction(0) : nullptr;
   f.Opacity = property->GetScalarOpacity(0);
   if (!f.Opacity || f.Opacity->GetSize() == 0)
   {
     return true; // no opacity: empty function, nothing is visible
+  }
+  vtkNew<vtkPiecewiseFunction> none; // the colour alone: attenuation 0, no opacity nodes
+  if (part == Part::Colour)
+  {
+    none->AddPoint(0.0, 0.0);
+    f.Opacity = none;
   }
   std::set<double> xs;
   double node[6];
@@ -343,13 +382,17 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
     f.Color->GetNodeValue(i, node);
     xs.insert(node[0]);
   }
-  for (vtkPiecewiseFunction* pwf : { f.Gray, f.Opacity })
+  for (vtkPiecewiseFunction* pwf : { f.Gray, part == Part::Colour ? nullptr : f.Opacity })
   {
     for (int i = 0; pwf && i < pwf->GetSize(); ++i)
     {
       pwf->GetNodeValue(i, node);
       xs.insert(node[0]);
     }
+  }
+  if (xs.empty())
+  {
+    xs.insert(0.0); // the colour alone, with no colour nodes: constant
   }
   // outside the nodes the function is constant unless clamping is off (zero
   // there) or above/below-range colours are used: add those steps explicitly
@@ -407,10 +450,7 @@ bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double data
   }
   for (const auto& s : samples)
   {
-    const double opacity = s.second[3];
-    const double tau = convention == Attenuation::Linear
-      ? opacity / unit
-      : (opacity >= 1.0 ? HUGE_VAL : -std::log1p(-opacity) / unit);
+    const double tau = TauFromOpacity(s.second[3], unit, convention);
     tf.Nodes.push_back(s.first);
     tf.Values.push_back({ s.second[0], s.second[1], s.second[2], tau });
   }

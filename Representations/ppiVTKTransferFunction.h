@@ -32,15 +32,22 @@ struct ScalarSelection
 {
   int Component = 0;      ///< COMPONENT mode: this component
   bool Magnitude = false; ///< MAGNITUDE mode (arrays of more than one component)
+  /// Dependent components (the property's IndependentComponents off), as
+  /// vtkProjectedTetrahedraMapper maps them: 2, colour from component 0
+  /// (Component) and opacity from component 1; 4, direct RGBA
+  /// (RGBTauValues); 0, independent.
+  int Dependent = 0;
   bool operator==(const ScalarSelection& o) const
   {
-    return this->Component == o.Component && this->Magnitude == o.Magnitude;
+    return this->Component == o.Component && this->Magnitude == o.Magnitude &&
+      this->Dependent == o.Dependent;
   }
 };
 
 /// The selection for array under property. false with a message for one that
-/// cannot be rendered (a component beyond the array, RGBCOLORS mode, dependent
-/// components).
+/// cannot be rendered (a component beyond the array, RGBCOLORS mode,
+/// dependent components of other than 2 or 4 components, 4 of a type other
+/// than unsigned char or float).
 bool SelectScalars(
   vtkVolumeProperty* property, vtkDataArray* array, ScalarSelection& selection, std::string& error);
 
@@ -48,6 +55,25 @@ bool SelectScalars(
 /// nullptr), in double.
 void ScalarValues(vtkDataArray* array, const ScalarSelection& selection,
   const std::vector<vtkIdType>* ids, std::vector<double>& values);
+
+/**
+ * Direct RGBA (4 dependent components): per tuple r, g, b in [0, 1] (an
+ * unsigned char array divided by 255, a float array clamped) and tau =
+ * TauFromOpacity(alpha, unitDistance, convention), at most MaximumTau; a NaN
+ * component gives NaN (the cells using it are not drawn).
+ */
+void RGBTauValues(
+  vtkDataArray* array, double unitDistance, Attenuation convention, std::vector<double>& values);
+
+/// Which of the property's functions a transfer function follows: both (one
+/// scalar), or, for two dependent components, the colour alone (attenuation
+/// 0) or the opacity alone (colour white), each with its own nodes only.
+enum class Part
+{
+  ColourAndOpacity,
+  Colour,
+  Opacity
+};
 
 /// How closely the piecewise-linear function follows the property's own:
 /// colour within this (absolute, per channel), opacity within
@@ -81,7 +107,8 @@ constexpr int LogarithmicSubdivisions = 32;
  * property (unit distance <= 0).
  */
 bool TransferFunctionFromProperty(vtkVolumeProperty* property, const double dataRange[2],
-  Attenuation convention, int maxSamples, TransferFunction& tf, std::string& error);
+  Attenuation convention, int maxSamples, TransferFunction& tf, std::string& error,
+  Part part = Part::ColourAndOpacity);
 }
 
 #endif

@@ -162,7 +162,20 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self, vtkD
     }
     return false;
   }
+  if (selection.Dependent && cellData)
+  {
+    error = "dependent components of cell data are not supported";
+    if (error != this->ReportedScalarError)
+    {
+      vtkErrorWithObjectMacro(self,
+        "Cannot volume render the array " << (scalars->GetName() ? scalars->GetName() : "(unnamed)")
+                                          << ": " << error);
+      this->ReportedScalarError = error;
+    }
+    return false;
+  }
   this->ReportedScalarError.clear();
+  this->Scalars = scalars;
   changed = force || this->ScalarArray != scalars || this->ScalarTime != scalars->GetMTime() ||
     this->CellData != cellData || !(this->Selection == selection);
   if (!changed)
@@ -171,22 +184,60 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self, vtkD
   }
   this->CellData = cellData;
   this->Selection = selection;
-  std::vector<double> values;
-  ppi::ScalarValues(scalars, selection, cellData ? &this->CellIds : nullptr, values);
-  double lo = VTK_DOUBLE_MAX, hi = VTK_DOUBLE_MIN;
+  // the selected values, their finite range and the points that have none
   vtkIdType nonFinite = 0;
-  for (const double s : values)
+  const auto valuesOf = [&](const ppi::ScalarSelection& which, std::vector<double>& values,
+                          double range[2], std::vector<bool>& bad)
   {
-    if (std::isfinite(s))
+    ppi::ScalarValues(scalars, which, cellData ? &this->CellIds : nullptr, values);
+    range[0] = VTK_DOUBLE_MAX;
+    range[1] = VTK_DOUBLE_MIN;
+    bad.resize(values.size(), false);
+    for (size_t i = 0; i < values.size(); ++i)
     {
-      lo = std::min(lo, s);
-      hi = std::max(hi, s);
+      const double s = values[i];
+      if (std::isfinite(s))
+      {
+        range[0] = std::min(range[0], s);
+        range[1] = std::max(range[1], s);
+      }
+      nonFinite += !std::isfinite(s) && !bad[i];
+      bad[i] = bad[i] || !std::isfinite(s);
     }
-    nonFinite += !std::isfinite(s);
+  };
+  std::vector<double> values;
+  std::vector<bool> bad;
+  valuesOf(selection, values, this->ScalarRange, bad);
+  this->PointValues.clear();
+  if (selection.Dependent == 2)
+  {
+    // the opacity scalar, component 1, in the frame of its own range
+    ppi::ScalarSelection opacity;
+    opacity.Component = 1;
+    std::vector<double> o;
+    valuesOf(opacity, o, this->OpacityRange, bad);
+    this->OpacityFrame = ppi::ScalarFrame::ForRange(this->OpacityRange[0], this->OpacityRange[1]);
+    this->PointValues.assign(4 * o.size(), 0.0f);
+    for (size_t i = 0; i < o.size(); ++i)
+    {
+      this->PointValues[4 * i] = static_cast<float>(this->OpacityFrame(o[i]));
+    }
   }
-  this->ScalarRange[0] = lo;
-  this->ScalarRange[1] = hi;
-  this->ValueFrame = ppi::ScalarFrame::ForRange(lo, hi);
+  else if (selection.Dependent == 4)
+  {
+    // r, g, b, tau: made in UpdateTransferFunction (tau needs the unit
+    // distance); the scalar is not used
+    nonFinite = 0;
+    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+    {
+      double rgba[4];
+      scalars->GetTuple(i, rgba);
+      nonFinite += !(std::isfinite(rgba[0] + rgba[1] + rgba[2] + rgba[3]));
+    }
+    std::fill(values.begin(), values.end(), 0.0);
+    this->ScalarRange[0] = this->ScalarRange[1] = 0.0;
+  }
+  this->ValueFrame = ppi::ScalarFrame::ForRange(this->ScalarRange[0], this->ScalarRange[1]);
   if (cellData)
   {
     this->CellScalars.resize(values.size());
@@ -223,13 +274,14 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateIsosurfaces(
   int nan = 0;
   if (self->IsosurfacesInVolume || next.SurfacesOnly)
   {
-    if (this->CellData)
+    if (this->CellData || this->Selection.Dependent)
     {
       if (!this->WarnedCellDataSurfaces)
       {
         vtkWarningWithObjectMacro(self,
-          "Isosurfaces of cell scalars are not drawn (the scalar "
-          "is constant in each cell)");
+          << (this->CellData ? "Isosurfaces of cell scalars are not drawn (the scalar "
+                               "is constant in each cell)"
+                             : "Isosurfaces are not drawn for dependent components"));
         this->WarnedCellDataSurfaces = true;
       }
     }
@@ -279,18 +331,50 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
   const ppi::Attenuation convention = self->AttenuationConvention == Mapper::LINEAR
     ? ppi::Attenuation::Linear
     : ppi::Attenuation::Logarithmic;
-  if (!ppi::TransferFunctionFromProperty(
-        property, this->ScalarRange, convention, self->TransferFunctionSize, this->TF, error))
+  const int dependent = this->Selection.Dependent;
+  const ppi::Part part = dependent == 2 ? ppi::Part::Colour : ppi::Part::ColourAndOpacity;
+  this->OpacityTF = ppi::TransferFunction();
+  if (!ppi::TransferFunctionFromProperty(property, this->ScalarRange, convention,
+        self->TransferFunctionSize, this->TF, error, part) ||
+    (dependent == 2 &&
+      !ppi::TransferFunctionFromProperty(property, this->OpacityRange, convention,
+        self->TransferFunctionSize, this->OpacityTF, error, ppi::Part::Opacity)))
   {
     vtkErrorWithObjectMacro(self, "Invalid volume property: " << error);
     this->Property = nullptr;
     return false;
   }
+  if (dependent == 2 && this->OpacityTF.Nodes.empty())
+  {
+    this->TF = ppi::TransferFunction(); // no opacity: nothing is visible
+  }
+  if (dependent == 4)
+  {
+    // direct RGBA: no function (one node, so the buffers are not empty); the
+    // points' r, g, b, tau for this unit distance and convention
+    this->TF.Nodes.assign(1, 0.0);
+    this->TF.Values.assign(1, { 0, 0, 0, 0 });
+    std::vector<double> rgbTau;
+    ppi::RGBTauValues(this->Scalars, unitDistance, convention, rgbTau);
+    this->PointValues.assign(rgbTau.begin(), rgbTau.end());
+  }
   const std::vector<double>& nodes = this->TF.Nodes;
-  this->ConstantTau = !nodes.empty();
+  this->ConstantTau = !nodes.empty() && !dependent;
   for (const auto& v : this->TF.Values)
   {
     this->ConstantTau = this->ConstantTau && v[3] == this->TF.Values.front()[3];
+  }
+  this->OpacityPositions.clear();
+  this->OpacityValues.clear();
+  for (const size_t k : dependent == 2 ? ppi::KeyNodes(this->OpacityTF) : std::vector<size_t>())
+  {
+    this->OpacityPositions.push_back(
+      static_cast<float>(this->OpacityFrame(this->OpacityTF.Nodes[k])));
+    for (int c = 0; c < 4; ++c)
+    {
+      this->OpacityValues.push_back(
+        static_cast<float>(std::min(this->OpacityTF.Values[k][c], ppi::MaximumTau)));
+    }
   }
   // the nodes the GPU sees, in float and in the scalars' frame: those where the
   // function bends (a smooth colour map of hundreds of nodes needs a few)
@@ -359,6 +443,9 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
   ppi::NodeBrackets(this->NodePositions, values, nvalues, stride, this->PointNodes);
   this->NeedsSplit = ppi::CellNodes(this->Tets.data(), this->CellIds.size(), this->CellData,
     this->PointNodes, values, stride, this->CellNodes);
+  // dependent components: cut cells are drawn once, the fragment shader
+  // walks the nodes (each piece's interval: where its colour nodes begin)
+  this->NeedsSplit = this->NeedsSplit && !dependent;
   this->SplitPieces = 0;
   for (size_t c = 0; c < this->CellIds.size(); ++c)
   {
@@ -547,7 +634,8 @@ size_t vtkPartialPreIntegrationMapper::Internals::CPUMemoryBytes() const
 {
   size_t bytes = this->Sorter.MemoryBytes();
   for (const std::vector<float>* v : { &this->Points, &this->CellScalars, &this->Centroids,
-         &this->Planes, &this->NodePositions, &this->NodeValues, &this->NodeSurfaces })
+         &this->Planes, &this->NodePositions, &this->NodeValues, &this->NodeSurfaces,
+         &this->PointValues, &this->OpacityPositions, &this->OpacityValues })
   {
     bytes += 4 * v->capacity();
   }

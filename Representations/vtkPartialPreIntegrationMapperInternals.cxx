@@ -101,6 +101,24 @@ void vtkPartialPreIntegrationMapper::Internals::Upload(
     this->ScalarTime = array->GetMTime();
     ++self->ScalarUploadCount;
   }
+  if ((scalars || transferFunction) && this->Selection.Dependent)
+  {
+    this->PointValueTB.Upload(this->PointValues, GL_RGBA32F); // (r, g, b, tau: the unit distance's)
+  }
+  else if (!this->Selection.Dependent)
+  {
+    this->PointValueTB.Release();
+  }
+  if (transferFunction && this->Selection.Dependent == 2)
+  {
+    this->OpacityPositionTB.Upload(this->OpacityPositions, GL_R32F);
+    this->OpacityValueTB.Upload(this->OpacityValues, GL_RGBA32F);
+  }
+  else if (transferFunction)
+  {
+    this->OpacityPositionTB.Release();
+    this->OpacityValueTB.Release();
+  }
   if (transferFunction)
   {
     this->NodePositionTB.Upload(this->NodePositions, GL_R32F);
@@ -221,6 +239,14 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
   if (frame.Surfaces && frame.SurfacesOnly)
   {
     defines << "#define PPI_SURFACES_ONLY\n";
+  }
+  if (this->Selection.Dependent == 2)
+  {
+    defines << "#define PPI_TWO_SCALARS\n";
+  }
+  if (this->Selection.Dependent == 4)
+  {
+    defines << "#define PPI_DIRECT_RGBA\n";
   }
   if (frame.Shade)
   {
@@ -406,6 +432,19 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
       this->CellScalarTB.Activate(win);
       prog->SetUniformi("cellScalarTexture", this->CellScalarTB.Unit);
     }
+    if (this->Selection.Dependent)
+    {
+      this->PointValueTB.Activate(win);
+      prog->SetUniformi("pointValueTexture", this->PointValueTB.Unit);
+    }
+    if (this->Selection.Dependent == 2)
+    {
+      this->OpacityPositionTB.Activate(win);
+      prog->SetUniformi("opacityPositions", this->OpacityPositionTB.Unit);
+      this->OpacityValueTB.Activate(win);
+      prog->SetUniformi("opacityValues", this->OpacityValueTB.Unit);
+      prog->SetUniformi("opacityCount", static_cast<int>(this->OpacityPositions.size()));
+    }
 
     // No clipping at the near plane: the fragment shader clips each segment
     // there exactly, and a clipped outline would be the rasteriser's tie
@@ -422,6 +461,9 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     profile.Phase(Mapper::PROFILE_DRAW, true);
 
     this->CellScalarTB.Deactivate(win);
+    this->PointValueTB.Deactivate(win);
+    this->OpacityPositionTB.Deactivate(win);
+    this->OpacityValueTB.Deactivate(win);
     this->PieceTB.Deactivate(win);
     this->TetTB.Deactivate(win);
     this->PointTB.Deactivate(win);
@@ -487,6 +529,7 @@ void vtkPartialPreIntegrationMapper::Internals::RecordFrame(Mapper* self, const 
   self->GPUMemoryBytes = static_cast<vtkIdType>(this->PointTB.Bytes + this->TetTB.Bytes +
     this->PieceTB.Bytes + (this->CellData ? this->CellScalarTB.Bytes : 0) +
     this->NodePositionTB.Bytes + this->NodeValueTB.Bytes + this->NodeSurfaceTB.Bytes +
+    this->PointValueTB.Bytes + this->OpacityPositionTB.Bytes + this->OpacityValueTB.Bytes +
     (this->DepthSize[0] > 0 ? 4 * static_cast<size_t>(this->DepthSize[0]) * this->DepthSize[1]
                             : 0) +
     4 * static_cast<size_t>(this->PsiTextureSize) * this->PsiTextureSize +
@@ -504,6 +547,9 @@ void vtkPartialPreIntegrationMapper::Internals::Release(vtkWindow* win)
     this->NodePositionTB.Release();
     this->NodeValueTB.Release();
     this->NodeSurfaceTB.Release();
+    this->PointValueTB.Release();
+    this->OpacityPositionTB.Release();
+    this->OpacityValueTB.Release();
   }
   this->PsiTexture->ReleaseGraphicsResources(win);
   this->DepthTexture->ReleaseGraphicsResources(win);

@@ -143,7 +143,13 @@ public:
   double ScalarRange[2] = { 0, 1 }; // of the finite values, in data units
   ppi::ScalarFrame ValueFrame;      // data units -> what float32 holds on the GPU
   ppi::ScalarSelection Selection;   // which value of each tuple
-  std::string ReportedScalarError;  // the last unusable selection reported
+  // dependent components (Selection.Dependent): per point the opacity scalar
+  // (2; in OpacityFrame) or r, g, b, tau (4), uploaded beside the points
+  std::vector<float> PointValues;
+  double OpacityRange[2] = { 0, 1 };
+  ppi::ScalarFrame OpacityFrame;
+  vtkDataArray* Scalars = nullptr; // this render's array (the RGBA of 4 dependent components)
+  std::string ReportedScalarError; // the last unusable selection reported
 
   // what the uploaded state was built from
   vtkMTimeType GeometryTime = 0;
@@ -154,10 +160,11 @@ public:
   int Channels = 0;
   vtkVolumeProperty* Property = nullptr;
   int Convention = -1;
-  ppi::TransferFunction TF; // what the GPU integrates (and the reference)
-  bool NeedsSplit = false;  // some node strictly inside some cell's scalar range
-  size_t SplitPieces = 0;   // the pieces the cells would be split into
-  bool ConstantTau = false; // one attenuation everywhere
+  ppi::TransferFunction TF;        // what the GPU integrates (and the reference)
+  ppi::TransferFunction OpacityTF; // 2 dependent components: the opacity's, TF the colour's
+  bool NeedsSplit = false;         // some node strictly inside some cell's scalar range
+  size_t SplitPieces = 0;          // the pieces the cells would be split into
+  bool ConstantTau = false;        // one attenuation everywhere
   int TransferFunctionSamples = 0;
   int PsiTextureSize = 0;
   vtkOpenGLRenderWindow* Context = nullptr;
@@ -171,8 +178,9 @@ public:
   std::vector<ppi::Light> Lights; // this frame's, view coordinates
 
   ppi::GLTextureBuffer PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB,
-    NodeSurfaceTB;
-  std::vector<float> NodePositions, NodeValues; // the key nodes (and iso values), as uploaded
+    NodeSurfaceTB, PointValueTB, OpacityPositionTB, OpacityValueTB;
+  std::vector<float> NodePositions, NodeValues;       // the key nodes (and iso values), as uploaded
+  std::vector<float> OpacityPositions, OpacityValues; // 2 dependent components: the opacity's
   std::vector<float>
     NodeSurfaces; // per node: rgb, opacity of its isosurface (0: none); empty without
   vtkNew<vtkTextureObject> PsiTexture;

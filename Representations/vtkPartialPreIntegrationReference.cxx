@@ -144,41 +144,87 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   {
     vtkErrorMacro(<< skipped << " cells are not tetrahedra and are ignored");
   }
-  std::vector<double> values;
-  ppi::ScalarValues(scalars, selection, cellData ? &cellIds : nullptr, values);
-  double range[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
-  for (double v : values)
+  if (selection.Dependent && cellData)
   {
-    if (std::isfinite(v))
-    {
-      range[0] = std::min(range[0], v);
-      range[1] = std::max(range[1], v);
-    }
-  }
-  ppi::TransferFunction tf;
-  const ppi::Attenuation convention =
-    this->AttenuationConvention == 0 ? ppi::Attenuation::Linear : ppi::Attenuation::Logarithmic;
-  if (!ppi::TransferFunctionFromProperty(property, range, convention, 4096, tf, error))
-  {
-    vtkErrorMacro("Invalid volume property: " << error);
+    vtkErrorMacro("Cannot integrate the array " << (scalars->GetName() ? scalars->GetName() : "")
+                                                << ": dependent components of cell data are not "
+                                                   "supported");
     return false;
   }
-  // integrate in the frame of the data's range, as the mapper does (precision
-  // for data far from zero)
-  const ppi::ScalarFrame frame = ppi::ScalarFrame::ForRange(range[0], range[1]);
-  for (double& v : values)
+  const ppi::Attenuation convention =
+    this->AttenuationConvention == 0 ? ppi::Attenuation::Linear : ppi::Attenuation::Logarithmic;
+  // the selected values (two dependent components: the colour scalar here,
+  // the opacity scalar in opacityValues), each with its function of it in the
+  // frame of its finite range, as the mapper does (precision for data far from zero)
+  const auto prepare = [&](const ppi::ScalarSelection& which, ppi::Part part,
+                         std::vector<double>& values, ppi::TransferFunction& tf,
+                         double range[2]) -> bool
   {
-    v = frame(v);
-  }
-  for (double& x : tf.Nodes)
-  {
-    x = frame(x);
-  }
+    ppi::ScalarValues(scalars, which, cellData ? &cellIds : nullptr, values);
+    range[0] = VTK_DOUBLE_MAX;
+    range[1] = VTK_DOUBLE_MIN;
+    for (double v : values)
+    {
+      if (std::isfinite(v))
+      {
+        range[0] = std::min(range[0], v);
+        range[1] = std::max(range[1], v);
+      }
+    }
+    if (!ppi::TransferFunctionFromProperty(property, range, convention, 4096, tf, error, part))
+    {
+      vtkErrorMacro("Invalid volume property: " << error);
+      return false;
+    }
+    const ppi::ScalarFrame frame = ppi::ScalarFrame::ForRange(range[0], range[1]);
+    for (double& v : values)
+    {
+      v = frame(v);
+    }
+    for (double& x : tf.Nodes)
+    {
+      x = frame(x);
+    }
+    return true;
+  };
+  std::vector<double> values, opacityValues;
+  ppi::TransferFunction tf, opacityTF;
+  double range[2] = { 0.0, 1.0 };
   ppi::Mesh mesh;
+  if (selection.Dependent == 4)
+  {
+    const double unit = property->GetScalarOpacityUnitDistance(0);
+    if (!(unit > 0) || !std::isfinite(unit))
+    {
+      vtkErrorMacro(
+        "Invalid volume property: ScalarOpacityUnitDistance must be positive and finite");
+      return false;
+    }
+    ppi::RGBTauValues(scalars, unit, convention, values);
+    mesh.Components = ppi::Layout::RGBTau;
+    mesh.Values = values.data();
+  }
+  else
+  {
+    const ppi::Part part =
+      selection.Dependent == 2 ? ppi::Part::Colour : ppi::Part::ColourAndOpacity;
+    ppi::ScalarSelection opacitySelection;
+    opacitySelection.Component = 1;
+    double opacityRange[2];
+    if (!prepare(selection, part, values, tf, range) ||
+      (selection.Dependent == 2 &&
+        !prepare(opacitySelection, ppi::Part::Opacity, opacityValues, opacityTF, opacityRange)))
+    {
+      return false;
+    }
+    mesh.Scalars = values.data();
+    mesh.Components = selection.Dependent == 2 ? ppi::Layout::ColourOpacity : ppi::Layout::Scalar;
+    mesh.Values = selection.Dependent == 2 ? opacityValues.data() : nullptr;
+  }
+  const ppi::ScalarFrame frame = ppi::ScalarFrame::ForRange(range[0], range[1]);
   mesh.Points = points.data();
   mesh.Tets = tets.data();
   mesh.NumberOfTets = static_cast<int64_t>(tets.size() / 4);
-  mesh.Scalars = values.data();
   mesh.CellScalars = cellData;
   ppi::View view;
   vtkMatrix4x4* m =
@@ -206,7 +252,7 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   // constant in each cell)
   ppi::Isosurfaces surfaces;
   const bool surfacesOnly = this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
-  if ((this->IsosurfacesInVolume || surfacesOnly) && !cellData)
+  if ((this->IsosurfacesInVolume || surfacesOnly) && !cellData && !selection.Dependent)
   {
     ppi::IsosurfacesFromProperty(property, this->IsosurfaceOpacity, range, frame, surfaces);
     surfaces.SurfacesOnly = surfacesOnly;
@@ -232,7 +278,7 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   }
   std::vector<float> image;
   ppi::RenderExact(mesh, tf, view, image, this->NumberOfThreads,
-    surfaces.Empty() && !surfaces.SurfacesOnly ? nullptr : &surfaces);
+    surfaces.Empty() && !surfaces.SurfacesOnly ? nullptr : &surfaces, &opacityTF);
   std::copy(image.begin(), image.end(), rgba->GetPointer(0));
   rgba->Modified();
   return true;

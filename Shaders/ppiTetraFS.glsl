@@ -24,6 +24,11 @@
 //                      (its colour lit or not by the geometry shader,
 //                      PPI_SHADE) where its segment meets it
 //   PPI_SURFACES_ONLY  ... and nothing else (ISOSURFACE_BLEND)
+//   PPI_TWO_SCALARS    dependent components, 2: colour from the scalar through
+//                      the nodes, attenuation from a second scalar through the
+//                      opacity nodes; the parts between the crossings of both,
+//                      merged in ray order, integrated front to back
+//   PPI_DIRECT_RGBA    dependent components, 4: r, g, b, tau per point, linear
 // Output is premultiplied RGBA for back-to-front "over" blending.
 // Along this fragment's ray x(sigma) = x + sigma d each quantity is
 // q(x) + sigma q', q(x) interpolated over the face, q' from the cell (see the
@@ -39,6 +44,15 @@ flat in vec4 intervalValue1; // the function at x_j
 flat in int intervalIndex;   // j
 #ifdef PPI_ISOSURFACES
 flat in vec4 surface;        // the surface at x_{j-1}: rgb, opacity (0: none)
+#endif
+#if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+in vec4 faceValue;           // the second point values at x (see the geometry shader)
+flat in vec4 cellValue;
+#endif
+#ifdef PPI_TWO_SCALARS
+uniform samplerBuffer opacityPositions;     // sorted values of the opacity function's nodes
+uniform samplerBuffer opacityValues;        // tau (in .a) at each
+uniform int opacityCount;
 #endif
 uniform vec3 eyeVC;        // perspective: the eye; parallel: the direction of view
 #if PPI_MODE == PPI_MODE_TABLE
@@ -77,6 +91,20 @@ vec4 transferFunctionAt(float s, int upper)
   float f = x1 > x0 ? clamp((s - x0) / (x1 - x0), 0.0, 1.0) : float(s >= x1);
   return mix(texelFetch(nodeValues, i0), texelFetch(nodeValues, i1), f);
 }
+
+#ifdef PPI_TWO_SCALARS
+// The attenuation of the opacity function at o, given upper = the index of
+// the first opacity node > o (as transferFunctionAt).
+float opacityAt(float o, int upper)
+{
+  int i1 = clamp(upper, 0, opacityCount - 1);
+  int i0 = max(i1 - 1, 0);
+  float x0 = texelFetch(opacityPositions, i0).r;
+  float x1 = texelFetch(opacityPositions, i1).r;
+  float f = x1 > x0 ? clamp((o - x0) / (x1 - x0), 0.0, 1.0) : float(o >= x1);
+  return mix(texelFetch(opacityValues, i0).a, texelFetch(opacityValues, i1).a, f);
+}
+#endif
 
 #if PPI_MODE == PPI_MODE_EXACT
 // exp(x^2) erfc(x), x >= 0, relative error < 1.2e-7 (Numerical Recipes' erfcc
@@ -313,7 +341,90 @@ void main()
   vec4 front = mix(intervalValue0, intervalValue1, clamp((sF - interval.x) * interval.y, 0.0, 1.0));
   vec4 back = mix(intervalValue0, intervalValue1, clamp((sB - interval.x) * interval.y, 0.0, 1.0));
 #endif
-#ifdef PPI_CELL_SCALARS
+#if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+#ifdef PPI_PERSPECTIVE
+  vec4 dValue = faceValue - cellValue;
+#else
+  vec4 dValue = cellValue;
+#endif
+#endif
+#if defined(PPI_DIRECT_RGBA)
+  // colour and attenuation linear along the segment: one step
+  gl_FragData[0] = integrate(faceValue + tIn * dValue, faceValue + tOut * dValue, D);
+#elif defined(PPI_TWO_SCALARS)
+  {
+    // colour of c (the scalar) through the colour nodes, attenuation of o
+    // through the opacity nodes; both linear along the ray, so the segment's
+    // parts between the nodes either crosses have colour and attenuation
+    // linear: walk both families' crossings in ray order (each a sorted run
+    // of nodes), integrating and compositing the parts front to back
+    float oF = faceValue.x + tIn * dValue.x;
+    float oB = faceValue.x + tOut * dValue.x;
+    int upperF = intervalIndex; // the colour nodes: from the cell's first interval
+    int upperB = intervalIndex;
+    while (upperF < nodeCount && nodePosition(upperF) <= sF)
+    {
+      ++upperF;
+    }
+    while (upperB < nodeCount && nodePosition(upperB) <= sB)
+    {
+      ++upperB;
+    }
+    int oUpperF = 0;
+    int oUpperB = 0;
+    while (oUpperF < opacityCount && texelFetch(opacityPositions, oUpperF).r <= oF)
+    {
+      ++oUpperF;
+    }
+    while (oUpperB < opacityCount && texelFetch(opacityPositions, oUpperB).r <= oB)
+    {
+      ++oUpperB;
+    }
+    vec3 cBack = transferFunctionAt(sB, upperB).rgb;
+    float tBack = opacityAt(oB, oUpperB);
+    // the colour family: next node cNode, cLeft nodes to cross; the current
+    // line from (fc0, c0) to the next crossing (fc1, c1)
+    bool cUp = sB > sF;
+    int cNode = cUp ? upperF : upperF - 1;
+    int cLeft = cUp ? upperB - upperF : upperF - upperB;
+    float cPer = sB != sF ? 1.0 / (sB - sF) : 0.0;
+    bool oUp = oB > oF;
+    int oNode = oUp ? oUpperF : oUpperF - 1;
+    int oLeft = oUp ? oUpperB - oUpperF : oUpperF - oUpperB;
+    float oPer = oB != oF ? 1.0 / (oB - oF) : 0.0;
+    float fc0 = 0.0;
+    vec3 c0 = transferFunctionAt(sF, upperF).rgb;
+    float ft0 = 0.0;
+    float t0 = opacityAt(oF, oUpperF);
+    vec4 value = vec4(c0, t0);
+    vec4 result = vec4(0.0);
+    float done = 0.0; // the fraction of the segment integrated
+    for (int n = cLeft + oLeft; n > 0; --n)
+    {
+      float fc1 = cLeft > 0 ? clamp((nodePosition(cNode) - sF) * cPer, fc0, 1.0) : 1.0;
+      vec3 c1 = cLeft > 0 ? texelFetch(nodeValues, cNode).rgb : cBack;
+      float ft1 = oLeft > 0 ? clamp((texelFetch(opacityPositions, oNode).r - oF) * oPer, ft0, 1.0) : 1.0;
+      float t1 = oLeft > 0 ? texelFetch(opacityValues, oNode).a : tBack;
+      bool colourNext = cLeft > 0 && (oLeft == 0 || fc1 <= ft1);
+      float f = max(colourNext ? fc1 : ft1, done);
+      // at f the family crossed has its node's value, the other its line's
+      vec4 next = vec4(colourNext || !(fc1 > fc0) ? c1 : mix(c0, c1, (f - fc0) / (fc1 - fc0)),
+        !colourNext || !(ft1 > ft0) ? t1 : mix(t0, t1, (f - ft0) / (ft1 - ft0)));
+      result += (1.0 - result.a) * integrate(value, next, (f - done) * D);
+      value = next;
+      done = f;
+      fc0 = colourNext ? f : fc0;
+      c0 = colourNext ? c1 : c0;
+      cNode += colourNext ? (cUp ? 1 : -1) : 0;
+      cLeft -= colourNext ? 1 : 0;
+      ft0 = colourNext ? ft0 : f;
+      t0 = colourNext ? t0 : t1;
+      oNode += colourNext ? 0 : (oUp ? 1 : -1);
+      oLeft -= colourNext ? 0 : 1;
+    }
+    gl_FragData[0] = result + (1.0 - result.a) * integrate(value, vec4(cBack, tBack), (1.0 - done) * D);
+  }
+#elif defined(PPI_CELL_SCALARS)
   float zeta = exp(-front.a * D);
   gl_FragData[0] = vec4(front.rgb * (1.0 - zeta), 1.0 - zeta);
 #elif defined(PPI_ISOSURFACES)

@@ -48,6 +48,13 @@ flat out vec4 interval;     // x_{j-1}, 1 / (x_j - x_{j-1}), clip bounds (cut ce
 flat out vec4 intervalValue0; // rgb, tau at x_{j-1}
 flat out vec4 intervalValue1; // rgb, tau at x_j
 flat out int intervalIndex;  // j
+#if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+// Dependent components: a second vec4 per point, linear in the cell like the
+// scalar (PPI_TWO_SCALARS: x the opacity scalar; PPI_DIRECT_RGBA: r, g, b, tau).
+uniform samplerBuffer pointValueTexture;
+out vec4 faceValue;       // at x
+flat out vec4 cellValue;  // at the eye (perspective) or its rate along d
+#endif
 #ifdef PPI_ISOSURFACES
 // The isosurface this piece composites: the one at its lower bound x_{j-1}
 // (a cut cell's piece above an iso value), else none (opacity 0).
@@ -133,6 +140,17 @@ void main()
   }
   vec4 S = p[0].w * B[0] + p[1].w * B[1] + p[2].w * B[2] + p[3].w * B[3];
 #endif
+#if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+  // column k: corner k's values
+  mat4 values = mat4(texelFetch(pointValueTexture, int(ids.x)),
+    texelFetch(pointValueTexture, int(ids.y)), texelFetch(pointValueTexture, int(ids.z)),
+    texelFetch(pointValueTexture, int(ids.w)));
+  if (any(isnan(values[0] + values[1] + values[2] + values[3])) ||
+    any(isinf(values[0] + values[1] + values[2] + values[3])))
+  {
+    return; // no defined field: not rendered
+  }
+#endif
   int i0 = clamp(j - 1, 0, nodeCount - 1);
   int i1 = clamp(j, 0, nodeCount - 1);
   float x0 = texelFetch(nodePositions, i0).r;
@@ -186,6 +204,9 @@ void main()
   vec4 cell4 = vec4(eyeVC, 0.0);
 #endif
   vec4 baryCell = cell4 * bary;
+#if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+  vec4 valueCell = values * baryCell; // sum_k values_k beta_k at the eye (or its rate)
+#endif
 #ifdef PPI_PERSPECTIVE
   // An eye exactly in a face plane (an axis-aligned camera on a grid plane)
   // must give exactly beta = 0 at the eye for that face in both cells that share it, so a
@@ -341,9 +362,16 @@ void main()
   vec3 drawnVC[4];
   vec4 drawnClip[4];
   vec2 drawnScalarNear[4];
+#if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+  vec4 drawnValue[4];
+#endif
   for (int k = 0; k < 4; ++k)
   {
     vec4 move = weights[k] - I[k];
+#if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+    drawnValue[k] = values[k] + mat4(values[0] - values[k], values[1] - values[k],
+      values[2] - values[k], values[3] - values[k]) * move;
+#endif
     drawnVC[k] = v[k] + mat4x3(v[0] - v[k], v[1] - v[k], v[2] - v[k], v[3] - v[k]) * move;
     drawnClip[k] = clipPos[k] + mat4(clipPos[0] - clipPos[k], clipPos[1] - clipPos[k],
       clipPos[2] - clipPos[k], clipPos[3] - clipPos[k]) * move;
@@ -366,6 +394,10 @@ void main()
     intervalValue0 = value0;
     intervalValue1 = value1;
     intervalIndex = j;
+#if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+    faceValue = drawnValue[c];
+    cellValue = valueCell;
+#endif
 #ifdef PPI_ISOSURFACES
     surface = surfaceOut;
 #endif

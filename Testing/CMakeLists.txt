@@ -11,6 +11,10 @@ endfunction ()
 ppi_add_python_test(TestPythonImport TestPythonImport.py)
 ppi_add_python_test(TestPythonImage TestPythonImage.py
   "${CMAKE_SOURCE_DIR}/Data/Baseline/TestPartialPreIntegrationImage.png" "${CMAKE_BINARY_DIR}/Testing/Temporary")
+# Dependent components (2: colour and opacity; 4: RGBA) on VTK's
+# TestProjectedTetrahedraVectorComponent scene; writes ours | exact PNGs
+ppi_add_python_test(TestDependentComponents TestDependentComponents.py
+  "${CMAKE_BINARY_DIR}/Testing/Temporary")
 # One behaviour per test: Python/<name>.py, no arguments.
 foreach (name IN ITEMS
     TestSplitNarrowOpacityPeak TestOpacityOneBothConventions TestConstantAttenuation

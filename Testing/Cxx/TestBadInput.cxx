@@ -4,7 +4,8 @@
 // other than tetrahedra, coordinates offset by 1e6 with 1e-6 cells, unit
 // distance <= 0, empty and one-node transfer functions, a window resize, two
 // windows, and ReleaseGraphicsResources followed by rendering again; iso
-// values outside the scalars' range or NaN, and isosurfaces of cell scalars.
+// values outside the scalars' range or NaN, and isosurfaces of cell scalars;
+// dependent components of a layout VTK does not map (3, RGBA of double, cell data).
 //
 // PPIRenderTests TestBadInput CASE runs one case (one ctest each,
 // TestBadInput.CASE: Testing/Cxx/CMakeLists.txt lists the names of Cases
@@ -441,45 +442,81 @@ void IsosurfaceCellScalars()
     "isosurfaces of cell scalars: one warning, none drawn (the image without them, bit for bit)");
 }
 
-// Dependent components (IndependentComponentsOff: ParaView's Use Separate
-// Opacity Array, Map Scalars off): not supported, one clear error per layout
-// over two renders and nothing drawn (not the picture of one component); with
-// IndependentComponents on again, the right image.
+// Dependent components (IndependentComponentsOff) that cannot be rendered:
+// 3 components (VTK maps 2: colour, opacity, or 4: RGBA), 4 of a type other
+// than unsigned char or float, and 2 of cell data. One clear error over two
+// renders, nothing drawn, no NaN; then the layout that works (2 components;
+// the same RGBA as float) gives the exact image.
+vtkSmartPointer<vtkDataArray> Components(vtkDataArray* t, int n, vtkDataArray* as)
+{
+  vtkSmartPointer<vtkDataArray> v = vtkSmartPointer<vtkDataArray>::Take(as->NewInstance());
+  v->SetName("v");
+  v->SetNumberOfComponents(n);
+  v->SetNumberOfTuples(t->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < n; ++c)
+    {
+      v->SetComponent(i, c, c == 0 ? t->GetTuple1(i) : 0.5);
+    }
+  }
+  return v;
+}
+
 void DependentComponents()
 {
   bool finite, glOk;
   Rig rig;
   auto p = Property();
-  for (const int n : { 2, 3, 4 })
+  p->IndependentComponentsOff();
+  vtkNew<vtkDoubleArray> asDouble;
+  vtkNew<vtkFloatArray> asFloat;
+  const struct
+  {
+    int Components;
+    vtkDataArray* Type;
+    bool Cells;
+    int GoodComponents;
+    vtkDataArray* GoodType;
+    const char* What;
+  } cases[] = { { 3, asDouble, false, 2, asDouble, "3 dependent components" },
+    { 4, asDouble, false, 4, asFloat, "4 dependent components of type double" },
+    { 2, asDouble, true, 2, asDouble, "2 dependent components of cell data" } };
+  for (const auto& c : cases)
   {
     auto g = Cube();
     vtkDataArray* t = g->GetPointData()->GetScalars();
-    vtkNew<vtkDoubleArray> v;
-    v->SetName("v");
-    v->SetNumberOfComponents(n);
-    v->SetNumberOfTuples(t->GetNumberOfTuples());
-    for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
+    if (c.Cells)
     {
-      for (int c = 0; c < n; ++c)
+      vtkNew<vtkDoubleArray> cellValues;
+      cellValues->SetNumberOfTuples(g->GetNumberOfCells());
+      for (vtkIdType i = 0; i < g->GetNumberOfCells(); ++i)
       {
-        v->SetComponent(i, c, c == 0 ? t->GetTuple1(i) : 0.5);
+        cellValues->SetValue(i, 0.01 * (i % 100));
       }
+      g->GetCellData()->SetScalars(Components(cellValues, c.Components, c.Type));
+      g->GetPointData()->SetScalars(nullptr);
     }
-    g->GetPointData()->SetScalars(v);
-    p->IndependentComponentsOff();
+    else
+    {
+      g->GetPointData()->SetScalars(Components(t, c.Components, c.Type));
+    }
     messages = 0;
     const double e = RenderAndCompare(rig, g, p, finite, glOk, false);
     const double again = RenderAndCompare(rig, g, p, finite, glOk, false, false);
     Expect(messages == 1 && glOk && e < 0 && again < 0,
-      std::to_string(n) + " dependent components: one clear error over two renders, nothing drawn (" +
-        std::to_string(messages) + " messages, " + std::to_string(e) + ", " + std::to_string(again) + ")");
-    p->IndependentComponentsOn();
-    p->GetRGBTransferFunction(0)->SetVectorModeToComponent();
-    p->GetRGBTransferFunction(0)->SetVectorComponent(0);
+      std::string(c.What) + ": one clear error over two renders, nothing drawn (" +
+        std::to_string(messages) + " messages, " + std::to_string(e) + ", " +
+        std::to_string(again) + ")");
+    g = Cube();
+    t = g->GetPointData()->GetScalars();
+    g->GetPointData()->SetScalars(Components(t, c.GoodComponents, c.GoodType));
     messages = 0;
     const double good = RenderAndCompare(rig, g, p, finite, glOk);
     Expect(finite && glOk && messages == 0 && good >= 0 && good <= tol,
-      "then IndependentComponents on (component 0): no message, error " + std::to_string(good));
+      std::string("then ") + std::to_string(c.GoodComponents) + " " +
+        c.GoodType->GetDataTypeAsString() + " point components: no message, error " +
+        std::to_string(good));
   }
 }
 

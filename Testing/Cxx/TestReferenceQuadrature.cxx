@@ -4,7 +4,9 @@
 // interpolation at each sample, transfer function evaluated at the sample)
 // must match ppi::RenderExact's pixel. The same with two lit isosurfaces
 // (a layer composited where the sampled scalar crosses each value, lit with
-// its cell's gradient) in the volume, and alone (surfaces only).
+// its cell's gradient) in the volume, and alone (surfaces only). And the
+// dependent layouts: colour from one scalar, attenuation from another through
+// its own function; r, g, b, tau interpolated per point.
 #include "ppiReference.h"
 #include "ppiTetra.h"
 
@@ -103,14 +105,31 @@ int main()
   iso.Lighting.Lights = { key, fill };
   const double toEye[3] = { 0, 0, 1 };
 
-  int failures = 0;
-  for (int variant = 0; variant < 3; ++variant)
+  // dependent components: a second scalar through its own opacity function
+  // (colour from tf at the scalar), or r, g, b, tau per point
+  const std::vector<double> second = { 0.8, 0.1, 0.4, 0.95, 0.0, 0.55, 0.7, 0.25 };
+  ppi::TransferFunction opacity;
+  opacity.Nodes = { 0.0, 0.3, 0.35, 0.7, 1.0 };
+  opacity.Values = { { 1, 1, 1, 0.2 }, { 1, 1, 1, 4.0 }, { 1, 1, 1, 12.0 }, { 1, 1, 1, 0.1 },
+    { 1, 1, 1, 2.0 } };
+  std::vector<double> rgbTau;
+  for (size_t i = 0; i < scalars.size(); ++i)
   {
-    const char* names[3] = { "volume", "volume and two lit isosurfaces", "isosurfaces only" };
-    const ppi::Isosurfaces* surfaces = variant == 0 ? nullptr : &iso;
+    rgbTau.insert(rgbTau.end(), { scalars[i], second[i], 1 - scalars[i], 6.0 * second[i] });
+  }
+
+  int failures = 0;
+  for (int variant = 0; variant < 5; ++variant)
+  {
+    const char* names[5] = { "volume", "volume and two lit isosurfaces", "isosurfaces only",
+      "two scalars (colour, opacity)", "r, g, b, tau per point" };
+    const ppi::Isosurfaces* surfaces = variant == 0 || variant > 2 ? nullptr : &iso;
     iso.SurfacesOnly = variant == 2;
+    mesh.Components = variant == 3 ? ppi::Layout::ColourOpacity
+                                   : (variant == 4 ? ppi::Layout::RGBTau : ppi::Layout::Scalar);
+    mesh.Values = variant == 3 ? second.data() : (variant == 4 ? rgbTau.data() : nullptr);
     std::vector<float> image;
-    ppi::RenderExact(mesh, tf, view, image, 1, surfaces);
+    ppi::RenderExact(mesh, tf, view, image, 1, surfaces, &opacity);
     double worst = 0;
     for (int j = 0; j < view.Height; ++j)
     {
@@ -128,12 +147,25 @@ int main()
           const double p[3] = { x, y, z };
           double b[4];
           const int t = Locate(pts, tets, p, b);
-          double s = 0;
+          double s = 0, o = 0, direct[4] = { 0, 0, 0, 0 };
           for (int k = 0; k < 4 && t >= 0; ++k)
           {
             s += b[k] * scalars[tets[4 * t + k]];
+            o += b[k] * second[tets[4 * t + k]];
+            for (int c = 0; c < 4; ++c)
+            {
+              direct[c] += b[k] * rgbTau[4 * tets[4 * t + k] + c];
+            }
           }
-          const std::array<double, 4> v = tf.Evaluate(s);
+          std::array<double, 4> v = tf.Evaluate(s);
+          if (variant == 3)
+          {
+            v[3] = opacity.Evaluate(o)[3];
+          }
+          if (variant == 4)
+          {
+            std::copy(direct, direct + 4, v.begin());
+          }
           for (int c = 0; c < 4; ++c)
           {
             out[c] = t >= 0 && !iso.SurfacesOnly ? v[c] : 0;

@@ -8,6 +8,8 @@ per run (one ctest each, TestParaViewMessages.<Case>):
   Component     a colour map component beyond the array's components: names
                 the component and the Magnitude
   UnitDistance  Scalar Opacity Unit Distance 0: names the property
+  DependentComponents  Map Scalars off on a 3-component array: names the
+                setting and the 2 or 4 components VTK maps
   NoOpenGL      a driver that cannot build the mapper's shaders (run with
                 LD_PRELOAD=ppiTestShaderlessDriver): names the "Volume"
                 representation; the driver's log at most once; nothing drawn
@@ -132,14 +134,19 @@ def unit_distance():
 
 
 def dependent_components():
-    """ParaView's Use Separate Opacity Array and Map Scalars off make the volume's
-    components dependent, which the mapper does not render: one message each."""
-    v, display = scene()
-    display.OpacityArray = ["POINTS", "RTData"]
-    round_trip(v, display, "separate opacity array",
-               lambda: setattr(display, "UseSeparateOpacityArray", 1),
-               lambda: setattr(display, "UseSeparateOpacityArray", 0),
-               "dependent components", "Use Separate Opacity Array")
+    """Map Scalars off on a 3-component array makes its components dependent,
+    which VTK maps for 2 (colour, opacity) or 4 (RGBA) components only: one
+    message naming the setting."""
+    vectors = simple.Calculator(Input=simple.Tetrahedralize(Input=P.wavelet(11)),
+                                ResultArrayName="V",
+                                Function="RTData*iHat+RTData*jHat+RTData*kHat")
+    v, display = scene(vectors)
+    simple.ColorBy(display, ("POINTS", "V", "X"))
+    P.set_transfer_function("V", display=display)
+    round_trip(v, display, "Map Scalars off, 3 components",
+               lambda: setattr(display, "MapScalars", 0),
+               lambda: setattr(display, "MapScalars", 1),
+               "dependent components", "Map Scalars", "has 3")
 
 
 def depth_peeling():
