@@ -6,7 +6,9 @@
 #include "vtkCommand.h"
 #include "vtkContourValues.h"
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
@@ -203,6 +205,55 @@ int vtkPartialPreIntegrationRepresentation::ProcessViewRequest(
 }
 
 //------------------------------------------------------------------------------
+int vtkPartialPreIntegrationRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Use Separate Opacity Array: the opacity array must exist and pair with
+  // the coloured array tuple by tuple (checked on a single data set; the
+  // preprocessor keeps both arrays as they are)
+  this->SeparateOpacityError.clear();
+  vtkDataSet* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkDataSet::GetData(inputVector[0], 0)
+    : nullptr;
+  if (this->UseSeparateOpacityArray && input)
+  {
+    const int association = this->OpacityArrayFieldAssociation;
+    vtkFieldData* fields = association == vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+        association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? input->GetAttributes(association)
+      : nullptr;
+    vtkDataArray* opacity = fields ? fields->GetArray(this->OpacityArrayName.c_str()) : nullptr;
+    vtkDataArray* colour = this->GetInputArrayToProcess(0, input);
+    const char* where = association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "cell" : "point";
+    if (!opacity)
+    {
+      this->SeparateOpacityError = "Use Separate Opacity Array: there is no " + std::string(where) +
+        " array named '" + this->OpacityArrayName +
+        "' to take the opacity from. Pick one in Opacity Array, or turn Use Separate Opacity "
+        "Array off. Nothing is drawn until then.";
+    }
+    else if (colour && colour->GetNumberOfTuples() != opacity->GetNumberOfTuples())
+    {
+      this->SeparateOpacityError = "Use Separate Opacity Array: the opacity array '" +
+        this->OpacityArrayName + "' has " + std::to_string(opacity->GetNumberOfTuples()) +
+        " tuples (" + where + " data), the coloured array '" +
+        (colour->GetName() ? colour->GetName() : "") + "' " +
+        std::to_string(colour->GetNumberOfTuples()) +
+        ": pick an opacity array of the same kind (both point data or both cell data). "
+        "Nothing is drawn until then.";
+    }
+  }
+  if (this->SeparateOpacityError.empty())
+  {
+    return this->Superclass::RequestData(request, inputVector, outputVector);
+  }
+  this->UseSeparateOpacityArray = false; // not appended: the superclass would read past it
+  const int result = this->Superclass::RequestData(request, inputVector, outputVector);
+  this->UseSeparateOpacityArray = true;
+  return result;
+}
+
+//------------------------------------------------------------------------------
 void vtkPartialPreIntegrationRepresentation::UpdateMapperParameters()
 {
   // A frame drawn without a message: problems reported so far are solved, and
@@ -242,6 +293,11 @@ void vtkPartialPreIntegrationRepresentation::UpdateMapperParameters()
         : std::string("No array to volume render: the display has a solid colour. Colour it by "
                       "a point or cell array (the Coloring list in the toolbar or the "
                       "Properties panel; in Python ColorBy(display, ('POINTS', name)))."));
+    this->Actor->SetMapper(nullptr);
+  }
+  else if (!this->SeparateOpacityError.empty() && this->UseSeparateOpacityArray)
+  {
+    this->Report(true, this->SeparateOpacityError);
     this->Actor->SetMapper(nullptr);
   }
   else if (this->ShadersFailed)

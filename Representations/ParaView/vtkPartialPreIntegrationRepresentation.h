@@ -121,9 +121,21 @@ protected:
     vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
 
   /**
-   * The superclass's, before each render. Nothing to draw (no array, or
-   * shaders this context cannot build): the mapper is left out of the render
-   * and one message says why and what to do.
+   * The superclass's, which with Use Separate Opacity Array appends the
+   * coloured value and the opacity array's component as one 2-component
+   * array (the mapper's dependent components). An opacity array that is
+   * missing or has another number of tuples than the coloured array is not
+   * appended (the superclass would read past it): SeparateOpacityError says
+   * why, and nothing is drawn.
+   */
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  /**
+   * The superclass's, before each render. Nothing to draw (no array, an
+   * unusable separate opacity array, or shaders this context cannot build):
+   * the mapper is left out of the render and one message says why and what
+   * to do.
    */
   void UpdateMapperParameters() override;
 
@@ -142,8 +154,9 @@ protected:
 
   vtkPartialPreIntegrationMapper* Mapper;
   std::set<std::string> Reported;
-  int MessagesSinceRender = 0; // messages (printed or not) since the last render
-  bool ShadersFailed = false;  // the mapper could not build its shaders here
+  int MessagesSinceRender = 0;      // messages (printed or not) since the last render
+  bool ShadersFailed = false;       // the mapper could not build its shaders here
+  std::string SeparateOpacityError; // why the separate opacity array cannot be used
 
 private:
   vtkPartialPreIntegrationRepresentation(const vtkPartialPreIntegrationRepresentation&) = delete;

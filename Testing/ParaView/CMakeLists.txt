@@ -88,6 +88,10 @@ endif ()
 # IsosurfacesInVolume, Shade, BlendMode), against the exact reference.
 ppi_add_paraview_test(TestParaViewIsosurfaces "${PPI_PVPYTHON}" TestParaViewIsosurfaces.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+# Use Separate Opacity Array, Multi Components Mapping, Map Scalars off
+# (dependent components) against the exact reference; bad opacity arrays.
+ppi_add_paraview_test(TestParaViewDependentComponents "${PPI_PVPYTHON}"
+  TestParaViewDependentComponents.py "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
 # Every colour-map preset ParaView ships, as its continuous function.
 ppi_add_paraview_test(TestParaViewPresets "${PPI_PVPYTHON}" TestParaViewPresets.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
