@@ -198,16 +198,19 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   const double direction[3], bool perspective, std::vector<uint32_t>& order)
 {
   std::vector<uint32_t>& priority = this->Priority;
+  // a convex mesh without folded cells: adjacency alone orders it, any order
+  // of the free cells will do, and no priority is needed but for cycles
+  const bool plain = this->MeshCells == n && this->BoundaryCells == 0 && !this->Folded;
   if (this->Delaunay && this->MeshCells == n && this->BoundaryCells == n)
   {
     this->SortPower(spheres, centroids, n, eye, direction, perspective, priority);
   }
-  else
+  else if (!plain)
   {
     this->Sort(centroids, n, eye, direction, perspective, priority);
   }
-  this->Rank.resize(n);
-  for (size_t r = 0; r < n; ++r)
+  this->Rank.resize(plain ? 0 : n);
+  for (size_t r = 0; !plain && r < n; ++r)
   {
     this->Rank[priority[r]] = static_cast<uint32_t>(r);
   }
@@ -239,6 +242,10 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
         ++this->InDegree[nb];
       }
     }
+  }
+  if (plain)
+  {
+    return this->SortPlain(neighbors, centroids, n, eye, direction, perspective, order);
   }
   // boundary faces rays leave through before those behind them they re-enter through
   const bool pairs = this->BoundaryCells == n && n > 0 &&
@@ -324,6 +331,58 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
       if (this->InDegree[a] > 0 && --this->InDegree[a] == 0)
       {
         release(a);
+      }
+    }
+  }
+  return cycles;
+}
+
+size_t DepthSorter::SortPlain(const int32_t* neighbors, const float* centroids, size_t n,
+  const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& order)
+{
+  // Kahn's algorithm with the order itself as the queue: a cell joins it once
+  // every cell behind it has (and is marked done, -1)
+  order.clear();
+  order.reserve(n);
+  for (size_t c = 0; c < n; ++c)
+  {
+    if (this->InDegree[c] == 0)
+    {
+      this->InDegree[c] = -1;
+      order.push_back(static_cast<uint32_t>(c));
+    }
+  }
+  size_t cycles = 0, oldest = 0;
+  bool ranked = false;
+  for (size_t head = 0; head < n; ++head)
+  {
+    if (head == order.size())
+    {
+      // a cycle: the farthest cell left (by centroid) goes
+      if (!ranked)
+      {
+        this->Sort(centroids, n, eye, direction, perspective, this->Priority);
+        ranked = true;
+      }
+      while (this->InDegree[this->Priority[oldest]] < 0)
+      {
+        ++oldest;
+      }
+      this->InDegree[this->Priority[oldest]] = -1;
+      order.push_back(this->Priority[oldest]);
+      ++cycles;
+    }
+    const uint32_t c = order[head];
+    for (int k = 0; k < 4; ++k)
+    {
+      if (this->Behind[c] & (1u << k))
+      {
+        const int32_t nb = neighbors[4 * c + k];
+        if (this->InDegree[nb] > 0 && --this->InDegree[nb] == 0)
+        {
+          this->InDegree[nb] = -1;
+          order.push_back(static_cast<uint32_t>(nb));
+        }
       }
     }
   }
@@ -983,9 +1042,27 @@ bool DepthSorter::BoundaryPairs(
 
 namespace ppi
 {
+void ScalarPlanes(const float* planes, const float* points, const uint32_t* tets, size_t n,
+  std::vector<double>& out)
+{
+  out.assign(4 * n, 0.0);
+  for (size_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const float* g = planes + 16 * c + 4 * k;
+      const double s = points[4 * tets[4 * c + k] + 3];
+      for (int a = 0; a < 4; ++a)
+      {
+        out[4 * c + a] += s * g[a];
+      }
+    }
+  }
+}
+
 void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
-  const std::vector<float>& nodes, const float* planes, const float* points, const uint32_t* tets,
-  const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& pieces)
+  const std::vector<float>& nodes, const double* scalarPlanes, const double eye[3],
+  const double direction[3], bool perspective, std::vector<uint32_t>& pieces)
 {
   pieces.clear(); // keeps its capacity: no allocation once grown
   const auto add = [&pieces](uint32_t cell, uint32_t interval)
@@ -1002,15 +1079,10 @@ void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, 
       continue;
     }
     // the cell's scalar at the eye (perspective) or its rate along the view
-    double value = 0.0;
-    for (int k = 0; k < 4; ++k)
-    {
-      const float* g = planes + 16 * c + 4 * k;
-      const double s = points[4 * tets[4 * c + k] + 3];
-      value += s *
-        (perspective ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
-                     : g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
-    }
+    const double* p = scalarPlanes + 4 * c;
+    const double value = perspective
+      ? p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3]
+      : p[0] * direction[0] + p[1] * direction[1] + p[2] * direction[2];
     // the interval holding that value (parallel: above all when s grows along the view)
     uint32_t holding;
     if (perspective)

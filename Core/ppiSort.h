@@ -130,6 +130,8 @@ private:
   std::vector<Binned> BinFaces;
   std::vector<uint32_t> Entry, Exit, BinStart, Stamp, Pairs, AfterStart, After;
   std::vector<int32_t> InDegree;
+  size_t SortPlain(const int32_t* neighbors, const float* centroids, size_t n, const double eye[3],
+    const double direction[3], bool perspective, std::vector<uint32_t>& order);
   // a cycle's walk (DropFoldedEdge): the pairs reversed, the cells met, the steps
   bool DropFoldedEdge(
     const int32_t* neighbors, bool pairs, uint32_t start, size_t n, uint32_t& farthest);
@@ -162,12 +164,20 @@ constexpr uint32_t PieceClip = 0x80000000u;
  * (perspective; parallel: where it grows along the view direction). The
  * intervals above that value go first, highest first, then those below,
  * lowest first, then the one holding it, which every ray through the cell
- * meets first. planes: 16 floats per cell (barycentric half-spaces); points:
- * xyz and scalar per point; tets: 4 point ids per cell.
+ * meets first. scalarPlanes: each cell's scalar as a plane (ScalarPlanes).
  */
 void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
-  const std::vector<float>& nodes, const float* planes, const float* points, const uint32_t* tets,
-  const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& pieces);
+  const std::vector<float>& nodes, const double* scalarPlanes, const double eye[3],
+  const double direction[3], bool perspective, std::vector<uint32_t>& pieces);
+
+/**
+ * Each cell's (linear) point scalar as a plane, s(x) = dot(xyz, x) + w, 4
+ * doubles per cell: the sum of its corners' scalars times their barycentric
+ * half-spaces. planes: 16 floats per cell; points: xyz and scalar per point;
+ * tets: 4 point ids per cell.
+ */
+void ScalarPlanes(const float* planes, const float* points, const uint32_t* tets, size_t n,
+  std::vector<double>& out);
 }
 
 #endif

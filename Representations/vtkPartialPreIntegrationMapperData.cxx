@@ -278,10 +278,10 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateIsosurfaces(
     {
       if (!this->WarnedCellDataSurfaces)
       {
-        vtkWarningWithObjectMacro(self,
-          << (this->CellData ? "Isosurfaces of cell scalars are not drawn (the scalar "
-                               "is constant in each cell)"
-                             : "Isosurfaces are not drawn for dependent components"));
+        vtkWarningWithObjectMacro(
+          self, << (this->CellData ? "Isosurfaces of cell scalars are not drawn (the scalar "
+                                     "is constant in each cell)"
+                                   : "Isosurfaces are not drawn for dependent components"));
         this->WarnedCellDataSurfaces = true;
       }
     }
@@ -446,6 +446,13 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
   // dependent components: cut cells are drawn once, the fragment shader
   // walks the nodes (each piece's interval: where its colour nodes begin)
   this->NeedsSplit = this->NeedsSplit && !dependent;
+  // each cell's scalar as a plane, for the order of its pieces (point scalars only: cell data is
+  // never split)
+  if (this->NeedsSplit && !this->CellData)
+  {
+    ppi::ScalarPlanes(this->Planes.data(), this->Points.data(), this->Tets.data(),
+      this->CellIds.size(), this->ScalarPlanes);
+  }
   this->SplitPieces = 0;
   for (size_t c = 0; c < this->CellIds.size(); ++c)
   {
@@ -576,8 +583,7 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame
     return;
   }
   ppi::OrderPieces(this->Order, this->CellNodes.data(), frame.Split, this->NodePositions,
-    this->Planes.data(), this->Points.data(), this->Tets.data(), frame.EyeMC, frame.DirMC,
-    frame.Perspective, this->Pieces);
+    this->ScalarPlanes.data(), frame.EyeMC, frame.DirMC, frame.Perspective, this->Pieces);
   if (frame.SurfacesOnly)
   {
     size_t kept = 0;
@@ -645,6 +651,6 @@ size_t vtkPartialPreIntegrationMapper::Internals::CPUMemoryBytes() const
     bytes += 4 * v->capacity();
   }
   bytes += 4 * this->Neighbors.capacity() + 8 * this->Spheres.capacity() +
-    sizeof(vtkIdType) * this->CellIds.capacity();
+    8 * this->ScalarPlanes.capacity() + sizeof(vtkIdType) * this->CellIds.capacity();
   return bytes;
 }

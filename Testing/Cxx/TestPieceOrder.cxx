@@ -126,12 +126,14 @@ int main()
       eye[c] = -r * dir[c];
     }
     std::vector<uint32_t> order = { 0 }, pieces;
-    ppi::OrderPieces(order, cellNodes, false, nodes, planes.data(), points.data(), tets, eye, dir,
-      perspective, pieces);
+    std::vector<double> scalarPlanes;
+    ppi::ScalarPlanes(planes.data(), points.data(), tets, 1, scalarPlanes);
+    ppi::OrderPieces(
+      order, cellNodes, false, nodes, scalarPlanes.data(), eye, dir, perspective, pieces);
     Check(pieces.size() == 2 && pieces[0] == 0 && pieces[1] == cellNodes[0],
       "without split: one piece, the first interval", trial);
-    ppi::OrderPieces(order, cellNodes, true, nodes, planes.data(), points.data(), tets, eye, dir,
-      perspective, pieces);
+    ppi::OrderPieces(
+      order, cellNodes, true, nodes, scalarPlanes.data(), eye, dir, perspective, pieces);
     const size_t expected = cut ? cellNodes[1] - cellNodes[0] + 1 : 1;
     Check(pieces.size() == 2 * expected, "one piece per interval the cell spans", trial);
     std::vector<int> rank(nodes.size() + 1, -1);
