@@ -119,14 +119,29 @@ def COOL_WARM(lo, hi):
     return [(lo + t * (hi - lo), r, g, b) for t, r, g, b in S.COOL_TO_WARM]
 
 
+def dependent_block(array):
+    """TestDependentComponents' scene (ppi_scenes.vector_component_block) with
+    `array` as the point scalars every renderer and the reference read."""
+    grid = S.vector_component_block()
+    grid.GetPointData().SetActiveScalars(array)
+    return grid
+
+
+# what renders dependent components: ours and VTK's projected tetrahedra (its
+# Map2DependentComponents / Map4DependentComponents)
+DEPENDENT_RENDERERS = ("ours partial pre-integration", "ours exact", "ours average",
+                       "VTK projected tetrahedra")
+
+
 def scenes(data, quick):
-    """name -> (builder, property builder, view (azimuth, elevation, dolly), size, extreme?)"""
+    """(name, builder, property builder, view (azimuth, elevation, dolly), size,
+    extreme?, the renderers it runs (None: all))"""
     out = []
     red_blue = [(0, 1, 0, 0), (1, 0, 0, 1)]
     out.append(("tet_extreme", lambda: single_tet([0, 1, 0.5, 0.2]),
-                lambda: tf_property(red_blue, [(0, 0.2), (1, 1.0)], 1e-3), (35, 25, 1.0), 128, True))
+                lambda: tf_property(red_blue, [(0, 0.2), (1, 1.0)], 1e-3), (35, 25, 1.0), 128, True, None))
     out.append(("tet_thin", lambda: single_tet([0, 1, 0.5, 0.2]),
-                lambda: tf_property(red_blue, [(0, 0.2), (1, 1.0)], 1e3), (35, 25, 1.0), 128, True))
+                lambda: tf_property(red_blue, [(0, 0.2), (1, 1.0)], 1e3), (35, 25, 1.0), 128, True, None))
     n = 1500 if quick else 2000
     mesh = {}
 
@@ -136,13 +151,21 @@ def scenes(data, quick):
         return mesh["g"]
     out.append(("delaunay", delaunay,
                 lambda: tf_property([(0, 0.1, 0.2, 0.9), (0.5, 0.9, 0.9, 0.3), (1, 0.9, 0.1, 0.1)],
-                                    [(0, 0.0), (1, 0.8)], 0.1), (30, 20, 1.1), 160 if quick else 400, False))
+                                    [(0, 0.0), (1, 0.8)], 0.1), (30, 20, 1.1), 160 if quick else 400, False, None))
     out.append(("nonconvex", lambda: S.nonconvex_mesh(n_points=n, seed=7),
                 lambda: tf_property([(0, 0.1, 0.2, 0.9), (0.5, 0.9, 0.9, 0.3), (1, 0.9, 0.1, 0.1)],
-                                    [(0, 0.1), (1, 0.9)], 0.05), (60, 15, 1.1), 160 if quick else 400, False))
+                                    [(0, 0.1), (1, 0.9)], 0.05), (60, 15, 1.1), 160 if quick else 400, False, None))
     out.append(("delaunay_peak", delaunay,
                 lambda: S.peak_property(center=0.55, width=0.01, unit_distance=0.05), (30, 20, 1.1),
-                160 if quick else 400, False))
+                160 if quick else 400, False, None))
+    # dependent components on VTK's TestProjectedTetrahedraVectorComponent scene
+    # (TestDependentComponents): 2 components (colour of Y, opacity of X), and
+    # direct RGBA of unsigned char
+    side = 160 if quick else 400
+    out.append(("dependent_2_components", lambda: dependent_block("colour_opacity"),
+                S.two_component_property, (35, 25, 1.2), side, False, DEPENDENT_RENDERERS))
+    out.append(("dependent_rgba_u8", lambda: dependent_block("rgba_u8"),
+                S.two_component_property, (35, 25, 1.2), side, False, DEPENDENT_RENDERERS))
     if quick:
         return out
     if not os.path.isdir(data):
@@ -151,16 +174,16 @@ def scenes(data, quick):
     out.append(("bluntfin", lambda: plot3d(data, "bluntfinxyz.bin", "bluntfinq.bin"),
                 lambda: tf_property(COOL_WARM(0.19, 4.98),
                                     [(0.2, 0), (0.87, 0.01), (1.3, 0.15), (2.6, 0.6), (5.0, 1.0)], 0.61),
-                (40, 25, 1.2), 512, False))
+                (40, 25, 1.2), 512, False, None))
     out.append(("combustor", lambda: plot3d(data, "combxyz.bin", "combq.bin"),
                 lambda: tf_property(COOL_WARM(0.198, 0.711), [(0.2, 0), (0.28, 0.02), (0.40, 0.2), (0.71, 0.9)], 1.59),
-                (30, 20, 1.2), 512, False))
+                (30, 20, 1.2), 512, False, None))
     out.append(("spx", lambda: spx(data),
                 lambda: tf_property(COOL_WARM(0.2, 1.0), [(0.2, 0.01), (0.44, 0.1), (1.0, 0.8)], 1.31),
-                (30, 20, 1.2), 512, False))
+                (30, 20, 1.2), 512, False, None))
     out.append(("disk_out_ref", lambda: disk(data),
                 lambda: tf_property(COOL_WARM(293.15, 913.15), [(293, 0), (355, 0.05), (913, 0.8)], 2.59),
-                (30, 20, 1.2), 512, False))
+                (30, 20, 1.2), 512, False, None))
     return out
 
 
@@ -570,6 +593,52 @@ def quick_facts(results, checks):
                              "%s: %s float error %.2e <= 1/1024" % (scene["name"], r["renderer"], r["error_float_rgba"]["max"]))
 
 
+def run_scene(scene, renderers, args):
+    name, build, make_prop, view, size, extreme, only = scene
+    grid, prop = build(), make_prop()
+    if only is not None:
+        renderers = [r for r in renderers if r[0] in only]
+    res = measure_scene(name, grid, prop, view, size, renderers, args.frames, args.out)
+    res["extreme"] = extreme
+    return res
+
+
+def rerun_scenes(args):
+    """--scenes: the named scenes alone into OUT/results.json (a new one if
+    there is none), each dated, replacing the scene of its name."""
+    wanted = [n for n in args.scenes.split(",") if n]
+    available = scenes(args.data, args.quick)
+    unknown = [n for n in wanted if n not in [sc[0] for sc in available]]
+    if unknown:
+        print("no scene %s; the scenes: %s" % (", ".join(unknown), ", ".join(sc[0] for sc in available)))
+        return 1
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, "results.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            results = json.load(f)
+    else:
+        results = new_results(args)
+    renderers = renderer_list(args.quick)
+    for scene in available:
+        if scene[0] not in wanted:
+            continue
+        res = run_scene(scene, renderers, args)
+        res["date"] = time.strftime("%Y-%m-%d %H:%M")
+        res["frames"] = args.frames
+        res["load_average"] = os.getloadavg()[1]  # over the run's last 5 minutes
+        names = [sc["name"] for sc in results["scenes"]]
+        if res["name"] in names:
+            results["scenes"][names.index(res["name"])] = res
+        else:
+            results["scenes"].append(res)
+    with open(path, "w") as f:
+        json.dump(results, f, indent=1)
+    replot(args.out)
+    print("\nwrote %s/results.json (scenes %s), results.md, trade.png" % (args.out, ", ".join(wanted)))
+    return 0
+
+
 def new_results(args):
     return {"date": time.strftime("%Y-%m-%d %H:%M"), "frames": args.frames, "quick": args.quick,
             "machine": {"cpu": "%s, %d cores" % (platform.processor() or platform.machine(), os.cpu_count()),
@@ -590,6 +659,10 @@ def main():
     ap.add_argument("--colormap-only", action="store_true",
                     help="rerun only the colour-map series into results.json (a new one if there "
                          "is none)")
+    ap.add_argument("--scenes", metavar="NAME,...",
+                    help="only these scenes (of the --quick set with --quick), into OUT/results.json: "
+                         "each replaces the scene of its name (or is added), dated; then results.md "
+                         "and trade.png are rewritten")
     ap.add_argument("--isosurface-only", action="store_true",
                     help="only the isosurface scene: OUT/isosurface.json, isosurface.md, isosurface_bluntfin.png")
     args = ap.parse_args()
@@ -631,14 +704,13 @@ def main():
             json.dump(results, f, indent=1)
         replot(args.out)
         return 0
+    if args.scenes:
+        return rerun_scenes(args)
     os.makedirs(args.out, exist_ok=True)
     results = new_results(args)
     renderers = renderer_list(args.quick)
-    for name, build, make_prop, view, size, extreme in scenes(args.data, args.quick):
-        grid, prop = build(), make_prop()
-        res = measure_scene(name, grid, prop, view, size, renderers, args.frames, args.out)
-        res["extreme"] = extreme
-        results["scenes"].append(res)
+    for scene in scenes(args.data, args.quick):
+        results["scenes"].append(run_scene(scene, renderers, args))
     if not args.quick and os.path.isdir(args.data):
         results["isosurface"] = isosurface_scene(args.data, args.frames, args.out)
         results["isosurface"]["load_average"] = os.getloadavg()[1]

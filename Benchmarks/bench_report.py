@@ -69,7 +69,13 @@ def markdown(results):
              "Errors against the exact CPU integral, RGB of the 8-bit window image over black (0..1).", ""]
     for scene in results["scenes"]:
         lines += ["## %s (%d tetrahedra, %dx%d; exact reference %.1f s)" % (
-            scene["name"], scene["tets"], scene["size"][0], scene["size"][1], scene["exact_seconds"]), "",
+            scene["name"], scene["tets"], scene["size"][0], scene["size"][1], scene["exact_seconds"]), ""]
+        if scene.get("date"):  # rerun alone (bench.py --scenes)
+            lines += ["Measured %s by `bench.py --scenes %s` (median of %d frames; load average %.1f), "
+                      "not in the run above: compare frame times within this table only." % (
+                          scene["date"], scene["name"], scene.get("frames", results["frames"]),
+                          scene.get("load_average", float("nan"))), ""]
+        lines += [
             "| renderer | first (s) | median (s) | max error | RMS error | > 1/255 | our float max | "
             "px > 1/1024 | worst pixel (x, y): what | float max away from footprint edges | GPU MiB |",
             "|---|---|---|---|---|---|---|---|---|---|---|"]

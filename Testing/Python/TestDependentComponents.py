@@ -19,7 +19,7 @@ import sys
 
 import numpy as np
 import vtk
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import ppi_scenes as S
 from ppi_check import Checks
@@ -27,51 +27,8 @@ from ppi_check import Checks
 checks = Checks()
 check = checks.check
 out_dir = sys.argv[1] if len(sys.argv) > 1 else "."
-source = vtk.vtkCellTypeSource()
-source.SetCellType(vtk.VTK_TETRA)
-source.SetBlocksDimensions(10, 10, 10)
-source.Update()
-grid = vtk.vtkUnstructuredGrid()
-grid.DeepCopy(source.GetOutput())
-xyz = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
-x, y, z = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+grid = S.vector_component_block()
 errors = []
-
-
-def add(name, values, dtype=np.float64):
-    a = numpy_to_vtk(np.ascontiguousarray(values.astype(dtype)), deep=True)
-    a.SetName(name)
-    grid.GetPointData().AddArray(a)
-
-
-add("colour_opacity", np.stack([y, x], axis=1))            # colour by Y, opacity by X
-add("same", np.stack([y, y], axis=1))
-add("y", y)
-rgba = np.stack([x / 10, y / 10, 1 - z / 10, 0.1 + 0.6 * x / 10 * (1 - z / 10)], axis=1)
-rgba_u8 = np.round(rgba * 255).astype(np.uint8)
-add("rgba_u8", rgba_u8, np.uint8)
-add("rgba_f", rgba_u8 / 255.0, np.float32)
-linear = np.stack([y / 10, 1 - y / 10, 0.5 + 0 * y, 0.05 + 0.5 * y / 10], axis=1)
-add("rgba_linear", linear, np.float32)
-
-
-def two_component_property(dependent=True):
-    opacity = vtk.vtkPiecewiseFunction()          # of X (component 1)
-    opacity.AddPoint(0.0, 0.0)
-    opacity.AddPoint(4.0, 0.8)                    # bends: cells are cut by opacity nodes
-    opacity.AddPoint(7.0, 0.1)
-    opacity.AddPoint(10.0, 0.5)
-    color = vtk.vtkColorTransferFunction()        # of Y (component 0)
-    color.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
-    color.AddRGBPoint(3.5, 0.9, 0.3, 0.1)         # ... and by colour nodes
-    color.AddRGBPoint(6.5, 0.1, 0.2, 0.9)
-    color.AddRGBPoint(10.0, 0.0, 1.0, 0.0)
-    prop = vtk.vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(2.0)
-    prop.SetIndependentComponents(not dependent)
-    return prop
 
 
 def linear_property():
@@ -131,26 +88,26 @@ def against_exact(label, sc, name, convention=0, png=None):
 for parallel in (False, True):
     for mode, mode_name in ((1, "table"), (2, "exact")):
         label = "2 components (%s, %s)" % ("parallel" if parallel else "perspective", mode_name)
-        sc = render("colour_opacity", two_component_property(), parallel, mode)
+        sc = render("colour_opacity", S.two_component_property(), parallel, mode)
         check(not sc.mapper.GetLastRenderSplit(), label + ": cut cells drawn once (the fragment loop)")
         img, ref = against_exact(label, sc, "colour_opacity",
                                  png=None if parallel or mode != 1 else "TestDependentComponents_2.png")
         if not parallel and mode == 1:
             two = img
-sc = render("colour_opacity", two_component_property(dependent=False))
+sc = render("colour_opacity", S.two_component_property(dependent=False))
 d = float(np.abs(sc.float_image() - two).max())
 check(d > 0.1, "2 components: not the image of component 0 through both functions (differs by %.2f)" % d)
-sc = render("same", two_component_property())
+sc = render("same", S.two_component_property())
 same = sc.float_image()
 ref_same = exact(sc, "same")
-sc1 = render("y", two_component_property(dependent=False))
+sc1 = render("y", S.two_component_property(dependent=False))
 d = float(np.abs(same - sc1.float_image()).max())
 dr = float(np.abs(ref_same - exact(sc1, "y")).max())
 check(d <= 1 / 255.0 and dr <= 1e-5,
       "2 equal components = the one-scalar image (ours %.2e, the reference %.2e)" % (d, dr))
 
 # 4 components: direct RGBA
-direct = two_component_property()
+direct = S.two_component_property()
 for convention, conv_name in ((0, "linear"), (1, "logarithmic")):
     images = []
     for name, kind in (("rgba_u8", "unsigned char"), ("rgba_f", "float")):

@@ -201,6 +201,67 @@ def write_png(array, path):
     writer.Write()
 
 
+def vector_component_block(blocks=10):
+    """VTK's TestProjectedTetrahedraVectorComponent mesh: vtkCellTypeSource's
+    tetrahedralized block of blocks^3 unit cubes, with the point arrays of the
+    dependent-component scenes (x, y, z the point's coordinates, the block
+    [0, 10]^3):
+      colour_opacity  (y, x): colour by Y, opacity by X (two_component_property)
+      same            (y, y)
+      y               y
+      rgba_u8         direct RGBA, unsigned char: round(255 (x/10, y/10,
+                      1 - z/10, 0.1 + 0.6 x/10 (1 - z/10)))
+      rgba_f          the same / 255, float
+      rgba_linear     (y/10, 1 - y/10, 0.5, 0.05 + 0.5 y/10), float: a function
+                      linear in Y sampled per point"""
+    source = vtk.vtkCellTypeSource()
+    source.SetCellType(vtk.VTK_TETRA)
+    source.SetBlocksDimensions(blocks, blocks, blocks)
+    source.Update()
+    grid = vtk.vtkUnstructuredGrid()
+    grid.DeepCopy(source.GetOutput())
+    xyz = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    x, y, z = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+
+    def add(name, values, dtype=np.float64):
+        a = numpy_to_vtk(np.ascontiguousarray(values.astype(dtype)), deep=True)
+        a.SetName(name)
+        grid.GetPointData().AddArray(a)
+    add("colour_opacity", np.stack([y, x], axis=1))
+    add("same", np.stack([y, y], axis=1))
+    add("y", y)
+    rgba = np.stack([x / 10, y / 10, 1 - z / 10, 0.1 + 0.6 * x / 10 * (1 - z / 10)], axis=1)
+    rgba_u8 = np.round(rgba * 255).astype(np.uint8)
+    add("rgba_u8", rgba_u8, np.uint8)
+    add("rgba_f", rgba_u8 / 255.0, np.float32)
+    add("rgba_linear", np.stack([y / 10, 1 - y / 10, 0.5 + 0 * y, 0.05 + 0.5 * y / 10], axis=1),
+        np.float32)
+    return grid
+
+
+def two_component_property(dependent=True):
+    """The dependent-component scenes' property (vector_component_block): colour
+    of component 0 (Y) and opacity of component 1 (X), both bending inside
+    the data, so segments cross nodes of both; unit distance 2;
+    IndependentComponents off unless `dependent` is False."""
+    opacity = vtk.vtkPiecewiseFunction()          # of X (component 1)
+    opacity.AddPoint(0.0, 0.0)
+    opacity.AddPoint(4.0, 0.8)                    # bends: cells are cut by opacity nodes
+    opacity.AddPoint(7.0, 0.1)
+    opacity.AddPoint(10.0, 0.5)
+    color = vtk.vtkColorTransferFunction()        # of Y (component 0)
+    color.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
+    color.AddRGBPoint(3.5, 0.9, 0.3, 0.1)         # ... and by colour nodes
+    color.AddRGBPoint(6.5, 0.1, 0.2, 0.9)
+    color.AddRGBPoint(10.0, 0.0, 1.0, 0.0)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(2.0)
+    prop.SetIndependentComponents(not dependent)
+    return prop
+
+
 def random_mesh(n_points=400, seed=1, scale=1.0):
     """A random Delaunay mesh in the unit cube (points denser near one corner,
     so cells differ in size) with a smooth field s = sin/cos mix in [0, 1]."""
