@@ -4,6 +4,8 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCommand.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkContourValues.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
@@ -15,6 +17,7 @@
 #include "vtkPartialPreIntegrationMapper.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
@@ -205,42 +208,86 @@ int vtkPartialPreIntegrationRepresentation::ProcessViewRequest(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkPartialPreIntegrationRepresentation::SeparateOpacityProblem(vtkDataSet* input)
+{
+  const int association = this->OpacityArrayFieldAssociation;
+  vtkFieldData* fields = association == vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+      association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+    ? input->GetAttributes(association)
+    : nullptr;
+  vtkDataArray* opacity = fields ? fields->GetArray(this->OpacityArrayName.c_str()) : nullptr;
+  vtkDataArray* colour = this->GetInputArrayToProcess(0, input);
+  const char* where = association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "cell" : "point";
+  if (!opacity)
+  {
+    return "there is no " + std::string(where) + " array named '" + this->OpacityArrayName +
+      "' to take the opacity from. Pick one in Opacity Array, or turn Use Separate Opacity "
+      "Array off.";
+  }
+  if (colour && colour->GetNumberOfTuples() != opacity->GetNumberOfTuples())
+  {
+    return "the opacity array '" + this->OpacityArrayName + "' has " +
+      std::to_string(opacity->GetNumberOfTuples()) + " tuples (" + where +
+      " data), the coloured array '" + (colour->GetName() ? colour->GetName() : "") + "' " +
+      std::to_string(colour->GetNumberOfTuples()) +
+      ": pick an opacity array of the same kind (both point data or both cell data).";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 int vtkPartialPreIntegrationRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // Use Separate Opacity Array: the opacity array must exist and pair with
-  // the coloured array tuple by tuple (checked on a single data set; the
-  // preprocessor keeps both arrays as they are)
+  // the coloured array tuple by tuple, in the data set or in every non-empty
+  // block of a composite one (the preprocessor merges the blocks and keeps
+  // both arrays as they are)
   this->SeparateOpacityError.clear();
-  vtkDataSet* input = inputVector[0]->GetNumberOfInformationObjects() == 1
-    ? vtkDataSet::GetData(inputVector[0], 0)
+  vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
-  if (this->UseSeparateOpacityArray && input)
+  if (this->UseSeparateOpacityArray && vtkDataSet::SafeDownCast(input))
   {
-    const int association = this->OpacityArrayFieldAssociation;
-    vtkFieldData* fields = association == vtkDataObject::FIELD_ASSOCIATION_POINTS ||
-        association == vtkDataObject::FIELD_ASSOCIATION_CELLS
-      ? input->GetAttributes(association)
-      : nullptr;
-    vtkDataArray* opacity = fields ? fields->GetArray(this->OpacityArrayName.c_str()) : nullptr;
-    vtkDataArray* colour = this->GetInputArrayToProcess(0, input);
-    const char* where = association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "cell" : "point";
-    if (!opacity)
+    const std::string problem = this->SeparateOpacityProblem(vtkDataSet::SafeDownCast(input));
+    if (!problem.empty())
     {
-      this->SeparateOpacityError = "Use Separate Opacity Array: there is no " + std::string(where) +
-        " array named '" + this->OpacityArrayName +
-        "' to take the opacity from. Pick one in Opacity Array, or turn Use Separate Opacity "
-        "Array off. Nothing is drawn until then.";
+      this->SeparateOpacityError =
+        "Use Separate Opacity Array: " + problem + " Nothing is drawn until then.";
     }
-    else if (colour && colour->GetNumberOfTuples() != opacity->GetNumberOfTuples())
+  }
+  else if (this->UseSeparateOpacityArray && vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(vtkCompositeDataSet::SafeDownCast(input)->NewIterator());
+    it->SkipEmptyNodesOn();
+    int blocks = 0, bad = 0;
+    std::string first;
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
     {
-      this->SeparateOpacityError = "Use Separate Opacity Array: the opacity array '" +
-        this->OpacityArrayName + "' has " + std::to_string(opacity->GetNumberOfTuples()) +
-        " tuples (" + where + " data), the coloured array '" +
-        (colour->GetName() ? colour->GetName() : "") + "' " +
-        std::to_string(colour->GetNumberOfTuples()) +
-        ": pick an opacity array of the same kind (both point data or both cell data). "
-        "Nothing is drawn until then.";
+      vtkDataSet* block = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+      if (!block || (block->GetNumberOfPoints() == 0 && block->GetNumberOfCells() == 0))
+      {
+        continue;
+      }
+      ++blocks;
+      const std::string problem = this->SeparateOpacityProblem(block);
+      if (!problem.empty() && bad++ == 0)
+      {
+        vtkInformation* meta = it->HasCurrentMetaData() ? it->GetCurrentMetaData() : nullptr;
+        const char* name = meta && meta->Has(vtkCompositeDataSet::NAME())
+          ? meta->Get(vtkCompositeDataSet::NAME())
+          : nullptr;
+        first = "block " + std::to_string(it->GetCurrentFlatIndex()) +
+          (name && *name ? " ('" + std::string(name) + "')" : std::string()) + ": " + problem;
+      }
+    }
+    if (bad)
+    {
+      this->SeparateOpacityError = "Use Separate Opacity Array: in " + std::to_string(bad) +
+        " of the " + std::to_string(blocks) + " blocks the opacity array '" +
+        this->OpacityArrayName + "' cannot be paired with the coloured array (every block needs " +
+        "it, of the same kind); the first, " + first + " Nothing is drawn until then.";
     }
   }
   if (this->SeparateOpacityError.empty())

@@ -27,6 +27,7 @@
 #include <set>    // for std::set
 #include <string> // for std::string
 
+class vtkDataSet;
 class vtkPartialPreIntegrationMapper;
 
 class VTKPARTIALPREINTEGRATIONPARAVIEW_EXPORT vtkPartialPreIntegrationRepresentation
@@ -126,10 +127,18 @@ protected:
    * array (the mapper's dependent components). An opacity array that is
    * missing or has another number of tuples than the coloured array is not
    * appended (the superclass would read past it): SeparateOpacityError says
-   * why, and nothing is drawn.
+   * why, and nothing is drawn. A composite input is checked block by block
+   * (one message: how many blocks fail, and the first one's problem).
    */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
+
+  /**
+   * Why the separate opacity array of one data set (the input, or a block of
+   * a composite input) cannot be appended to its coloured array, with what to
+   * do; empty when it can.
+   */
+  std::string SeparateOpacityProblem(vtkDataSet* input);
 
   /**
    * The superclass's, before each render. Nothing to draw (no array, an

@@ -44,6 +44,10 @@ if (PPI_MPIEXEC)
   ppi_add_paraview_test(TestParaViewMPI4 "${Python3_EXECUTABLE}" TestParaViewMPI.py "${ppi_pv_temp}"
     4 --with-volume)
   set_tests_properties(TestParaViewMPI4 PROPERTIES PROCESSORS 2 TIMEOUT 300)
+  # Use Separate Opacity Array: 2 ranks against serial, the stock Volume representation beside
+  ppi_add_paraview_test(TestParaViewMPISeparateOpacity "${Python3_EXECUTABLE}" TestParaViewMPI.py
+    "${ppi_pv_temp}" 2 --with-volume --separate-opacity)
+  set_tests_properties(TestParaViewMPISeparateOpacity PROPERTIES PROCESSORS 2 TIMEOUT 300)
 endif ()
 
 if (PPI_PARAVIEW)

@@ -4,6 +4,12 @@ sides, the server rendering (RemoteRenderThreshold 0): the default scene with
 the "Partial Pre-Integration" representation gives the image of the built-in
 session within the tolerance below; the stock "Volume" representation is
 measured the same way in the same run and its figures printed beside ours.
+The same for the scene with Use Separate Opacity Array (colour by RTData,
+opacity from a second point array: ppi_paraview.wavelet_scene), whose remote
+image must also differ from the default scene's (the setting reached the
+server), within what the stock representation gets on that scene in the same
+run (its silhouettes differ between the two sessions by tens of levels, the
+same for both representations: docs/paraview.md).
 Without the plugin on the server the representation does not exist there, so
 a broken remote load fails the test (no image, or a black one).
 Usage: /usr/bin/python3 TestParaViewClientServer.py TEMPDIR   (environment: see CMakeLists.txt)"""
@@ -33,25 +39,30 @@ def free_port():
         return s.getsockname()[1]
 
 
-def render(representation, server=None):
-    out = os.path.join(temp, "TestParaViewClientServer-%s-%s.png" % (
-        representation.replace(" ", ""), "server" if server else "builtin"))
+SCENES = (("default", []), ("Use Separate Opacity Array", ["--separate-opacity"]))
+
+
+def render(representation, scene, server=None):
+    out = os.path.join(temp, "TestParaViewClientServer-%s%s-%s.png" % (
+        representation.replace(" ", ""), "-SeparateOpacity" if scene[1] else "",
+        "server" if server else "builtin"))
     if os.path.exists(out):
         os.remove(out)
-    command = [env["PPI_PVPYTHON"], script, env["PPI_PLUGIN"], out, "21", representation]
+    command = [env["PPI_PVPYTHON"], script] + scene[1] + [env["PPI_PLUGIN"], out, "21", representation]
     if server:
         command.append(server)
     p = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
     ok = p.returncode == 0 and os.path.exists(out) and re.search(r"errors 0", p.stdout)
-    check(ok, "%s, %s: rendered" % (representation, "pvserver" if server else "built-in session"))
+    check(ok, "%s, %s scene, %s: rendered" % (representation, scene[0],
+                                              "pvserver" if server else "built-in session"))
     if not ok:
         print(p.stdout[-3000:])
     return S.png_rgb(out) if ok else None
 
 
-results = {}
-for representation in ("Partial Pre-Integration", "Volume"):
-    builtin = render(representation)
+results, images = {}, {}
+for representation, scene in [(r, sc) for sc in SCENES for r in ("Partial Pre-Integration", "Volume")]:
+    builtin = render(representation, scene)
     port = free_port()
     server = subprocess.Popen([env["PPI_PVSERVER"], "--server-port=%d" % port, "--hostname=127.0.0.1"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -63,7 +74,7 @@ for representation in ("Partial Pre-Integration", "Volume"):
                 break
             except OSError:
                 time.sleep(0.2)
-        remote = render(representation, "127.0.0.1:%d" % port)
+        remote = render(representation, scene, "127.0.0.1:%d" % port)
     finally:
         server.terminate()
         try:
@@ -72,17 +83,30 @@ for representation in ("Partial Pre-Integration", "Volume"):
             server.kill()
     if builtin is not None and remote is not None:
         d = np.abs(builtin - remote)
-        results[representation] = (d.max(), d.mean(), (d.max(axis=2) > 2).mean(),
-                                   int((remote.max(axis=2) > 0).sum()))
-ours = results.get("Partial Pre-Integration")
-check(ours is not None and ours[3] > 10000, "ours over pvserver draws the volume (%s pixels)"
-      % (ours[3] if ours else None))
-if ours:
-    check(ours[0] <= MAX_LEVELS and ours[1] <= MEAN_LEVELS,
-          "ours, pvserver vs built-in: max %d levels, mean %.3f, %.2f%% of pixels off by > 2 "
-          "(tolerance %d, %.2f)" % (ours[0], ours[1], 100 * ours[2], MAX_LEVELS, MEAN_LEVELS))
-stock = results.get("Volume")
-if stock:
-    print("info: stock Volume, pvserver vs built-in: max %d levels, mean %.3f, %.2f%% of pixels off by > 2"
-          % (stock[0], stock[1], 100 * stock[2]))
+        results[representation, scene[0]] = (d.max(), d.mean(), (d.max(axis=2) > 2).mean(),
+                                              int((remote.max(axis=2) > 0).sum()))
+        images[representation, scene[0]] = remote
+for name, flags in SCENES:
+    ours = results.get(("Partial Pre-Integration", name))
+    stock = results.get(("Volume", name))
+    check(ours is not None and ours[3] > 10000, "ours over pvserver draws the volume, %s scene (%s pixels)"
+          % (name, ours[3] if ours else None))
+    if stock:
+        print("info: stock Volume, %s scene, pvserver vs built-in: max %d levels, mean %.3f, %.2f%% "
+              "of pixels off by > 2" % (name, stock[0], stock[1], 100 * stock[2]))
+    # the default scene: a fixed tolerance; the others: the stock representation's figures
+    max_levels, mean_levels = MAX_LEVELS, MEAN_LEVELS
+    if flags:
+        max_levels = max(MAX_LEVELS, stock[0]) if stock else -1
+        mean_levels = max(MEAN_LEVELS, stock[1]) if stock else -1
+    if ours:
+        check(ours[0] <= max_levels and ours[1] <= mean_levels,
+              "ours, %s scene, pvserver vs built-in: max %d levels, mean %.3f, %.2f%% of pixels off "
+              "by > 2 (tolerance %d, %.3f%s)" % (name, ours[0], ours[1], 100 * ours[2], max_levels,
+                                                 mean_levels, ", the stock's" if flags else ""))
+for representation in ("Partial Pre-Integration", "Volume"):
+    a, b = (images.get((representation, name)) for name, _ in SCENES)
+    if a is not None and b is not None:
+        check(np.abs(a - b).max() > 40, "%s over pvserver: the separate opacity array changes the "
+              "image (by up to %d levels)" % (representation, np.abs(a - b).max()))
 sys.exit(checks.finish())

@@ -69,8 +69,10 @@ def expected_array(name, colour, opacity):
     return name
 
 
-def compare(what, array, png):
-    """The display's image against the exact reference of `array` of the fetched data."""
+def compare(what, array, png, data=None, display=display, v=v):
+    """The display's image against the exact reference of `array` of `data`
+    (default: the fetched data)."""
+    data = data or grid
     P.screenshot(v, os.path.join(temp, "TestParaViewDependentComponents-%s.png" % png))
     errors = messages.take()
     m = P.mapper(display)
@@ -81,7 +83,7 @@ def compare(what, array, png):
     ref.SetAttenuationConvention(m.GetAttenuationConvention())
     out = S.vtk.vtkFloatArray()
     prop = P.vtk_representation(display).GetActor().GetProperty()
-    ok = ref.Render(grid, prop, v.GetClientSideObject().GetActiveCamera(), w, h, out)
+    ok = ref.Render(data, prop, v.GetClientSideObject().GetActiveCamera(), w, h, out)
     exact = S.vtk_to_numpy(out).reshape(h, w, 4)
     both = (img[..., 3] > 0) & (exact[..., 3] > 0)
     err = float(np.abs(img - exact)[both].max()) if both.any() else 1.0
@@ -132,6 +134,60 @@ for what, array in (("a missing opacity array", ["POINTS", "NoSuchArray"]),
     display.OpacityComponent = 0
     compare("%s, then Op again" % what, "e_op", "op-again")
 display.UseSeparateOpacityArray = 0
+
+# A multiblock of two blocks (the data, and the data moved by SHIFT along x)
+# with Use Separate Opacity Array: the expected array built here from the
+# mapper's input (its points and RTData, the opacity of each point of its
+# block's original position); then a block without the opacity array, and a
+# cell opacity array for point colours: one message each (the blocks counted),
+# nothing drawn.
+SHIFT = 11.0
+moved = simple.Transform(Input=data)
+moved.Transform.Translate = [SHIFT, 0.0, 0.0]
+blocks = simple.GroupDatasets(Input=[data, moved])
+v2 = P.view()
+display2 = P.show(blocks, v2)
+display2.ScalarOpacityUnitDistance = 1.0
+v2.CameraFocalPoint = [SHIFT / 2, 0.0, 0.0]
+v2.CameraPosition = [SHIFT / 2 + 28.19, 20.52, 48.82]
+display2.UseSeparateOpacityArray = 1
+display2.OpacityArrayName = ["POINTS", "Op"]
+P.Render(v2)
+merged = S.vtk.vtkUnstructuredGrid()
+merged.ShallowCopy(P.mapper(display2).GetInput())
+mx = S.vtk_to_numpy(merged.GetPoints().GetData())[:, 0].astype(np.float64)
+mrt = S.vtk_to_numpy(merged.GetPointData().GetArray("RTData")).astype(np.float64)
+check(merged.GetNumberOfCells() == 2 * grid.GetNumberOfCells() and (mx > SHIFT / 2).sum() == len(mx) // 2,
+      "multiblock: the mapper draws both blocks (%d cells, %d points of the moved one)"
+      % (merged.GetNumberOfCells(), (mx > SHIFT / 2).sum()))
+mop = 150 + 10 * (mx - np.where(mx > SHIFT / 2, SHIFT, 0.0))
+arr = S.numpy_to_vtk(np.stack([mrt, mop], axis=1).astype(np.float32), deep=True)
+arr.SetName("e_blocks")
+merged.GetPointData().AddArray(arr)
+compare("multiblock, Use Separate Opacity Array, Op", "e_blocks", "blocks", data=merged,
+        display=display2, v=v2)
+without = simple.PassArrays(Input=moved, PointDataArrays=["RTData"], CellDataArrays=[])
+blocks_bad = simple.GroupDatasets(Input=[data, without])
+for what, source, array, count in (
+        ("a multiblock with a block without the opacity array", blocks_bad, ["POINTS", "Op"], "1 of the 2"),
+        ("a multiblock, a cell opacity array for point colours", blocks, ["CELLS", "CellOp"], "2 of the 2")):
+    display2.Input = source
+    display2.OpacityArrayName = array
+    for k in range(3):
+        v2.CameraPosition = [SHIFT / 2 + 28.19 * (1.0 + 1e-4 * (k % 2)), 20.52, 48.82]
+        image = P.screenshot(v2, os.path.join(temp, "TestParaViewDependentComponents-blocks-bad.png"))
+    errors = messages.take()
+    mine = [e for e in errors if "vtkPartialPreIntegrationRepresentation" in e]
+    brightest = S.vtk_to_numpy(image.GetPointData().GetScalars()).max()
+    check(len(mine) == 1 and len(errors) == 1 and count + " blocks" in mine[0] and brightest == 0,
+          "%s: one message over 3 frames (%d, %d in all) counting %s blocks, nothing drawn "
+          "(brightest %d): %s" % (what, len(mine), len(errors), count, brightest,
+                                  mine[0].strip().splitlines()[-1] if mine else "none"))
+display2.Input = blocks
+display2.OpacityArrayName = ["POINTS", "Op"]
+v2.CameraPosition = [SHIFT / 2 + 28.19, 20.52, 48.82]
+compare("multiblock, then Op again", "e_blocks", "blocks-again", data=merged, display=display2, v=v2)
+simple.Hide(blocks, v2)
 
 # Multi Components Mapping: (RTData, Op) as one 2-component array
 simple.ColorBy(display, ("POINTS", "CO"))

@@ -4,13 +4,17 @@ Pre-Integration" representation like serial pvbatch does. With --with-volume
 the stock "Volume" representation is measured in the same run, on the same
 transfer function, and its figures printed beside ours.
 
+With --separate-opacity the scene has Use Separate Opacity Array on (colour by
+RTData, opacity from a second point array: ppi_paraview.wavelet_scene), and
+every rank's volume property must have dependent components.
+
 Every rank must draw part of the mesh (the cells add up to the whole), and the
 parallel image must match the serial one within the tolerance below. ParaView
 composites the ranks' images (IceT, ordered back to front because the
 representation asks the view for ordered compositing) in 8 bits per channel,
 so each compositing step may round by one level; an image composited in the
 wrong order, or missing a rank, is off by tens of levels.
-Usage: /usr/bin/python3 TestParaViewMPI.py TEMPDIR [RANKS] [--with-volume]
+Usage: /usr/bin/python3 TestParaViewMPI.py TEMPDIR [RANKS] [--with-volume] [--separate-opacity]
 (environment: see CMakeLists.txt)"""
 import os
 import re
@@ -38,7 +42,8 @@ def run(command, out):
         os.remove(out)
     p = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                        timeout=300)
-    ranks = [int(c) for c in re.findall(r"rank \d+ of \d+: cells (-?\d+) errors 0", p.stdout)]
+    ranks = [(int(c), int(d)) for c, d in
+             re.findall(r"rank \d+ of \d+: cells (-?\d+) errors 0 dependent (-?\d+)", p.stdout)]
     check(p.returncode == 0 and os.path.exists(out),
           "%s exited with %d" % (" ".join(command[:6]), p.returncode))
     if p.returncode != 0:
@@ -51,35 +56,60 @@ def difference(a, b):
     return d.max(), d.mean(), (d.max(axis=2) > 2).mean()
 
 
-def close(stats):
-    return stats[0] <= MAX_LEVELS and stats[1] <= MEAN_LEVELS and stats[2] <= SHARE_OVER_2
-
-
-ranks = int(sys.argv[2]) if len(sys.argv) > 2 else 2
+positional = [a for a in sys.argv[2:] if not a.startswith("--")]
+ranks = int(positional[0]) if positional else 2
 with_volume = "--with-volume" in sys.argv
+separate = "--separate-opacity" in sys.argv
+scene = ["--separate-opacity"] if separate else []
 
 
 def render(representation, n_ranks):
-    tag = representation.replace(" ", "")
+    tag = representation.replace(" ", "") + ("-SeparateOpacity" if separate else "")
     serial_png = os.path.join(temp, "TestParaViewMPI-%s-serial.png" % tag)
     mpi_png = os.path.join(temp, "TestParaViewMPI-%s-%dranks.png" % (tag, n_ranks))
-    args = [script, env["PPI_PLUGIN"], None, "21", representation]
-    serial = run([env["PPI_PVBATCH"]] + args[:2] + [serial_png] + args[3:], serial_png)
+    args = [script] + scene + [env["PPI_PLUGIN"], None, "21", representation]
+    k = args.index(None)
+    serial = run([env["PPI_PVBATCH"]] + args[:k] + [serial_png] + args[k + 1:], serial_png)
     mpi = run([env["PPI_MPIEXEC"], "--allow-run-as-root", "--oversubscribe", "-np", str(n_ranks),
-               env["PPI_PVBATCH"], "--symmetric"] + args[:2] + [mpi_png] + args[3:], mpi_png)
-    return serial, mpi, serial_png, mpi_png
+               env["PPI_PVBATCH"], "--symmetric"] + args[:k] + [mpi_png] + args[k + 1:], mpi_png)
+    if separate:
+        check(serial and mpi and all(d == 1 for _, d in serial + mpi),
+              "%s, Use Separate Opacity Array: dependent components on every rank (%s)"
+              % (representation, [d for _, d in serial + mpi]))
+    return [c for c, _ in serial], [c for c, _ in mpi], serial_png, mpi_png
+
+
+# the stock representation first: with --separate-opacity its figures are the tolerance
+vstats = None
+if with_volume:
+    vs, vm, vs_png, vm_png = render("Volume", ranks)
+    check(len(vm) == ranks, "stock Volume: %d ranks rendered" % len(vm))
+    if len(vm) == ranks:
+        vstats = difference(S.png_rgb(vs_png), S.png_rgb(vm_png))
+        print("info: stock Volume, %d ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off "
+              "by > 2" % (ranks, vstats[0], vstats[1], 100 * vstats[2]))
+tolerance = (MAX_LEVELS, MEAN_LEVELS, SHARE_OVER_2)
+if separate:
+    # the silhouettes differ between serial and parallel by tens of levels
+    # for both representations (docs/paraview.md): the stock's figures
+    tolerance = tuple(max(t, v) for t, v in zip(tolerance, vstats)) if vstats else (-1, -1, -1)
+
+
+def close(stats):
+    return all(s <= t for s, t in zip(stats, tolerance))
 
 
 serial, mpi, serial_png, mpi_png = render("Partial Pre-Integration", ranks)
 check(serial == [CELLS], "serial: cells drawn %s" % serial)
-check(len(mpi) == ranks and min(mpi) > 0 and sum(mpi) == CELLS,
+check(len(mpi) == ranks and min(mpi, default=0) > 0 and sum(mpi) == CELLS,
       "%d ranks: cells drawn per rank %s (sum %d of %d)" % (ranks, mpi, sum(mpi), CELLS))
 if not checks.failures:
     a, b = S.png_rgb(serial_png), S.png_rgb(mpi_png)
     stats = difference(a, b)
     check(close(stats), "%d ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off by > 2 "
-          "(tolerance %d, %.2f, %.0f%%)" % (ranks, stats[0], stats[1], 100 * stats[2], MAX_LEVELS,
-                                            MEAN_LEVELS, 100 * SHARE_OVER_2))
+          "(tolerance %d, %.3f, %.2f%%%s)" % (ranks, stats[0], stats[1], 100 * stats[2], tolerance[0],
+                                              tolerance[1], 100 * tolerance[2],
+                                              ", the stock's" if separate else ""))
     reader = S.vtk.vtkPNGReader()
     reader.SetFileName(mpi_png)
     reader.Update()
@@ -88,11 +118,4 @@ if not checks.failures:
     flipped = difference(a, a[::-1])
     check(not close(flipped), "the tolerance rejects the flipped serial image (max %d, mean %.2f)"
           % (flipped[0], flipped[1]))
-if with_volume:
-    vs, vm, vs_png, vm_png = render("Volume", ranks)
-    check(len(vm) == ranks, "stock Volume: %d ranks rendered" % len(vm))
-    if len(vm) == ranks:
-        vstats = difference(S.png_rgb(vs_png), S.png_rgb(vm_png))
-        print("info: stock Volume, %d ranks vs serial: max %d levels, mean %.3f, %.2f%% of pixels off "
-              "by > 2" % (ranks, vstats[0], vstats[1], 100 * vstats[2]))
 sys.exit(checks.finish())

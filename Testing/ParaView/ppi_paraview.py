@@ -136,11 +136,25 @@ def show(source, v, array=("POINTS", "RTData"), representation=REPRESENTATION):
     return display
 
 
-def wavelet_scene(n=21, size=None, representation=None):
-    """The default scene in a new view: (view, source, display)."""
+# the separate opacity array of the default scene (point data, in RTData's range)
+OPACITY_ARRAY, OPACITY_FUNCTION = "Op", "150+10*coordsX"
+
+
+def wavelet_scene(n=21, size=None, representation=None, separate_opacity=False):
+    """The default scene in a new view: (view, source, display). With
+    separate_opacity, Use Separate Opacity Array on: colour by RTData, opacity
+    (through the same opacity function) from the point array OPACITY_ARRAY,
+    OPACITY_FUNCTION of the point (a Calculator after the Tetrahedralize)."""
     v = view(size)
     source = Tetrahedralize(Input=wavelet(n))
-    return v, source, show(source, v, representation=representation or REPRESENTATION)
+    if separate_opacity:
+        source = simple.Calculator(Input=source, ResultArrayName=OPACITY_ARRAY,
+                                   Function=OPACITY_FUNCTION)
+    display = show(source, v, representation=representation or REPRESENTATION)
+    if separate_opacity:
+        display.UseSeparateOpacityArray = 1
+        display.OpacityArrayName = ["POINTS", OPACITY_ARRAY]
+    return v, source, display
 
 
 def vtk_representation(display):

@@ -2,9 +2,12 @@
 default scene with the "Partial Pre-Integration" representation (or, with
 REPRESENTATION "Volume", the stock one on the same transfer function) to
 OUT.png and prints, per rank, how many cells the rank's mapper drew (-1 for
-the stock representation). With HOST:PORT it connects to that pvserver first
-and loads the plugin on both sides; the server renders (RemoteRenderThreshold 0).
-Usage: ppi_render_scene.py PLUGIN.so OUT.png [N [REPRESENTATION [HOST:PORT]]]"""
+the stock representation) and whether its volume property has dependent
+components (-1 where the representation is on a server). With HOST:PORT it
+connects to that pvserver first and loads the plugin on both sides; the
+server renders (RemoteRenderThreshold 0). --separate-opacity: the scene with
+Use Separate Opacity Array (ppi_paraview.wavelet_scene).
+Usage: ppi_render_scene.py [--separate-opacity] PLUGIN.so OUT.png [N [REPRESENTATION [HOST:PORT]]]"""
 import os
 import sys
 
@@ -13,10 +16,12 @@ from paraview.simple import Connect, LoadPlugin
 
 import ppi_paraview as P
 
-plugin, out = sys.argv[1:3]
-n = int(sys.argv[3]) if len(sys.argv) > 3 else 21
-representation = sys.argv[4] if len(sys.argv) > 4 else P.REPRESENTATION
-server = sys.argv[5] if len(sys.argv) > 5 else None
+separate_opacity = "--separate-opacity" in sys.argv
+args = [a for a in sys.argv[1:] if a != "--separate-opacity"]
+plugin, out = args[0:2]
+n = int(args[2]) if len(args) > 2 else 21
+representation = args[3] if len(args) > 3 else P.REPRESENTATION
+server = args[4] if len(args) > 4 else None
 if server:
     host, port = server.rsplit(":", 1)
     Connect(host, int(port))
@@ -25,7 +30,8 @@ if server:
 else:
     P.load_plugin(plugin, globals())
 messages = P.Messages()
-v, source, display = P.wavelet_scene(n, representation=representation)
+v, source, display = P.wavelet_scene(n, representation=representation,
+                                     separate_opacity=separate_opacity)
 if server:
     v.RemoteRenderThreshold = 0
     if os.environ.get("PPI_COMPRESSOR"):  # e.g. "NULL": images delivered uncompressed
@@ -36,8 +42,11 @@ pm = servermanager.vtkProcessModule.GetProcessModule()
 errors = messages.take()
 cells = P.mapper(display).GetNumberOfCellsRendered() \
     if representation == P.REPRESENTATION and not server else -1
-print("rank %d of %d: cells %d errors %d" % (pm.GetPartitionId(), pm.GetNumberOfLocalPartitions(),
-                                             cells, len(errors)), flush=True)
+dependent = -1 if server else \
+    int(not display.GetClientSideObject().GetActiveRepresentation().GetActor().GetProperty()
+        .GetIndependentComponents())
+print("rank %d of %d: cells %d errors %d dependent %d" % (
+    pm.GetPartitionId(), pm.GetNumberOfLocalPartitions(), cells, len(errors), dependent), flush=True)
 # pvbatch: end the script normally (sys.exit() skips MPI_Finalize); an
 # exception makes pvbatch exit with an error.
 if errors:
