@@ -271,7 +271,15 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
     {
       continue; // zero volume: contributes nothing
     }
-    bool finiteField = mesh.CellScalars ? std::isfinite(mesh.Scalars[t]) : true;
+    bool finiteField = true;
+    if (mesh.CellScalars)
+    {
+      finiteField = layout == Layout::RGBTau || std::isfinite(mesh.Scalars[t]);
+      for (int c = 0; c < nvalues; ++c)
+      {
+        finiteField = finiteField && std::isfinite(mesh.Values[nvalues * t + c]);
+      }
+    }
     for (int k = 0; k < 4 && !mesh.CellScalars; ++k)
     {
       finiteField =
@@ -433,7 +441,12 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
             std::array<double, 4> vIn = { 0, 0, 0, 0 }, vOut = { 0, 0, 0, 0 };
             if (mesh.CellScalars)
             {
-              sIn = sOut = mesh.Scalars[t];
+              // constant in the cell: colour and attenuation too
+              sIn = sOut = layout == Layout::RGBTau ? 0.0 : mesh.Scalars[t];
+              for (int c = 0; c < nvalues; ++c)
+              {
+                vIn[c] = vOut[c] = mesh.Values[nvalues * t + c];
+              }
             }
             else
             {

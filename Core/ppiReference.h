@@ -65,10 +65,10 @@ struct Mesh
   const double* Points = nullptr; // xyz per point
   const int64_t* Tets = nullptr;  // 4 point ids per tetrahedron
   int64_t NumberOfTets = 0;
-  const double* Scalars = nullptr; // per point, or per tet if CellScalars (not RGBTau)
-  bool CellScalars = false;
-  Layout Components = Layout::Scalar; // the layouts but Scalar: point data only
-  const double* Values = nullptr;     // ColourOpacity: 1 per point; RGBTau: 4 per point
+  const double* Scalars = nullptr;    // per point, or per tet if CellScalars (not RGBTau)
+  bool CellScalars = false;           // Scalars and Values per tet: constant in each
+  Layout Components = Layout::Scalar; // what drives colour and attenuation
+  const double* Values = nullptr;     // ColourOpacity: 1 per point (tet); RGBTau: 4 per point (tet)
 };
 
 /// The pixel grid and camera: rays through pixel centres from the near plane

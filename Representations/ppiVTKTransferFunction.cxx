@@ -98,17 +98,17 @@ void ScalarValues(vtkDataArray* array, const ScalarSelection& selection,
   }
 }
 
-void RGBTauValues(
-  vtkDataArray* array, double unitDistance, Attenuation convention, std::vector<double>& values)
+void RGBTauValues(vtkDataArray* array, double unitDistance, Attenuation convention,
+  std::vector<double>& values, const std::vector<vtkIdType>* ids)
 {
-  const size_t count = static_cast<size_t>(array->GetNumberOfTuples());
+  const size_t count = ids ? ids->size() : static_cast<size_t>(array->GetNumberOfTuples());
   const double scale = array->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
   values.resize(4 * count);
   for (size_t i = 0; i < count; ++i)
   {
     for (int c = 0; c < 4; ++c)
     {
-      const double v = scale * array->GetComponent(static_cast<vtkIdType>(i), c);
+      const double v = scale * array->GetComponent(ids ? (*ids)[i] : static_cast<vtkIdType>(i), c);
       const double clamped = std::isnan(v) ? v : std::min(1.0, std::max(0.0, v));
       values[4 * i + c] = c < 3 || std::isnan(clamped)
         ? clamped

@@ -60,10 +60,11 @@ void ScalarValues(vtkDataArray* array, const ScalarSelection& selection,
  * Direct RGBA (4 dependent components): per tuple r, g, b in [0, 1] (an
  * unsigned char array divided by 255, a float array clamped) and tau =
  * TauFromOpacity(alpha, unitDistance, convention), at most MaximumTau; a NaN
- * component gives NaN (the cells using it are not drawn).
+ * component gives NaN (the cells using it are not drawn). Of tuples ids[i]
+ * (all tuples when ids is nullptr), 4 values each.
  */
-void RGBTauValues(
-  vtkDataArray* array, double unitDistance, Attenuation convention, std::vector<double>& values);
+void RGBTauValues(vtkDataArray* array, double unitDistance, Attenuation convention,
+  std::vector<double>& values, const std::vector<vtkIdType>* ids = nullptr);
 
 /// Which of the property's functions a transfer function follows: both (one
 /// scalar), or, for two dependent components, the colour alone (attenuation

@@ -162,18 +162,6 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self, vtkD
     }
     return false;
   }
-  if (selection.Dependent && cellData)
-  {
-    error = "dependent components of cell data are not supported";
-    if (error != this->ReportedScalarError)
-    {
-      vtkErrorWithObjectMacro(self,
-        "Cannot volume render the array " << (scalars->GetName() ? scalars->GetName() : "(unnamed)")
-                                          << ": " << error);
-      this->ReportedScalarError = error;
-    }
-    return false;
-  }
   this->ReportedScalarError.clear();
   this->Scalars = scalars;
   changed = force || this->ScalarArray != scalars || this->ScalarTime != scalars->GetMTime() ||
@@ -209,7 +197,23 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self, vtkD
   std::vector<bool> bad;
   valuesOf(selection, values, this->ScalarRange, bad);
   this->PointValues.clear();
-  if (selection.Dependent == 2)
+  this->CellColourOpacity.clear();
+  if (selection.Dependent == 2 && cellData)
+  {
+    // colour and opacity scalars of each cell: its r, g, b, tau are made in
+    // UpdateTransferFunction (they need the functions)
+    ppi::ScalarSelection opacity;
+    opacity.Component = 1;
+    std::vector<double> o;
+    valuesOf(opacity, o, this->OpacityRange, bad);
+    this->CellColourOpacity.resize(2 * o.size());
+    for (size_t k = 0; k < o.size(); ++k)
+    {
+      this->CellColourOpacity[2 * k] = values[k];
+      this->CellColourOpacity[2 * k + 1] = o[k];
+    }
+  }
+  else if (selection.Dependent == 2)
   {
     // the opacity scalar, component 1, in the frame of its own range
     ppi::ScalarSelection opacity;
@@ -228,10 +232,10 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateScalars(Mapper* self, vtkD
     // r, g, b, tau: made in UpdateTransferFunction (tau needs the unit
     // distance); the scalar is not used
     nonFinite = 0;
-    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+    for (size_t k = 0; k < values.size(); ++k)
     {
       double rgba[4];
-      scalars->GetTuple(i, rgba);
+      scalars->GetTuple(cellData ? this->CellIds[k] : static_cast<vtkIdType>(k), rgba);
       nonFinite += !(std::isfinite(rgba[0] + rgba[1] + rgba[2] + rgba[3]));
     }
     std::fill(values.begin(), values.end(), 0.0);
@@ -278,10 +282,10 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateIsosurfaces(
     {
       if (!this->WarnedCellDataSurfaces)
       {
-        vtkWarningWithObjectMacro(self,
-          << (this->CellData ? "Isosurfaces of cell scalars are not drawn (the scalar "
-                               "is constant in each cell)"
-                             : "Isosurfaces are not drawn for dependent components"));
+        vtkWarningWithObjectMacro(
+          self, << (this->CellData ? "Isosurfaces of cell scalars are not drawn (the scalar "
+                                     "is constant in each cell)"
+                                   : "Isosurfaces are not drawn for dependent components"));
         this->WarnedCellDataSurfaces = true;
       }
     }
@@ -355,8 +359,29 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateTransferFunction(
     this->TF.Nodes.assign(1, 0.0);
     this->TF.Values.assign(1, { 0, 0, 0, 0 });
     std::vector<double> rgbTau;
-    ppi::RGBTauValues(this->Scalars, unitDistance, convention, rgbTau);
+    ppi::RGBTauValues(
+      this->Scalars, unitDistance, convention, rgbTau, this->CellData ? &this->CellIds : nullptr);
     this->PointValues.assign(rgbTau.begin(), rgbTau.end());
+  }
+  if (dependent == 2 && this->CellData)
+  {
+    // constant in each cell: r, g, b of the colour function at its colour
+    // scalar, tau of the opacity function at its opacity scalar (in double)
+    const size_t n = this->CellColourOpacity.size() / 2;
+    this->PointValues.resize(4 * n);
+    for (size_t k = 0; k < n; ++k)
+    {
+      const double c = this->CellColourOpacity[2 * k], o = this->CellColourOpacity[2 * k + 1];
+      const std::array<double, 4> colour =
+        this->TF.Nodes.empty() ? std::array<double, 4>{ 0, 0, 0, 0 } : this->TF.Evaluate(c);
+      const double tau = this->OpacityTF.Nodes.empty() ? 0.0 : this->OpacityTF.Evaluate(o)[3];
+      for (int j = 0; j < 3; ++j)
+      {
+        this->PointValues[4 * k + j] = static_cast<float>(std::isfinite(c) ? colour[j] : c);
+      }
+      this->PointValues[4 * k + 3] =
+        static_cast<float>(std::isfinite(o) ? std::min(tau, ppi::MaximumTau) : o);
+    }
   }
   const std::vector<double>& nodes = this->TF.Nodes;
   this->ConstantTau = !nodes.empty() && !dependent;

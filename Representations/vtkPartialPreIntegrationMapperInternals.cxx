@@ -109,7 +109,7 @@ void vtkPartialPreIntegrationMapper::Internals::Upload(
   {
     this->PointValueTB.Release();
   }
-  if (transferFunction && this->Selection.Dependent == 2)
+  if (transferFunction && this->Selection.Dependent == 2 && !this->CellData)
   {
     this->OpacityPositionTB.Upload(this->OpacityPositions, GL_R32F);
     this->OpacityValueTB.Upload(this->OpacityValues, GL_RGBA32F);
@@ -240,11 +240,13 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
   {
     defines << "#define PPI_SURFACES_ONLY\n";
   }
-  if (this->Selection.Dependent == 2)
+  // dependent components of cell data: r, g, b, tau per cell, both layouts
+  const bool twoScalars = this->Selection.Dependent == 2 && !this->CellData;
+  if (twoScalars)
   {
     defines << "#define PPI_TWO_SCALARS\n";
   }
-  if (this->Selection.Dependent == 4)
+  if (this->Selection.Dependent && !twoScalars)
   {
     defines << "#define PPI_DIRECT_RGBA\n";
   }
@@ -437,7 +439,7 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
       this->PointValueTB.Activate(win);
       prog->SetUniformi("pointValueTexture", this->PointValueTB.Unit);
     }
-    if (this->Selection.Dependent == 2)
+    if (this->Selection.Dependent == 2 && !this->CellData)
     {
       this->OpacityPositionTB.Activate(win);
       prog->SetUniformi("opacityPositions", this->OpacityPositionTB.Unit);

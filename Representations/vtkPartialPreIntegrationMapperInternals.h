@@ -144,8 +144,10 @@ public:
   ppi::ScalarFrame ValueFrame;      // data units -> what float32 holds on the GPU
   ppi::ScalarSelection Selection;   // which value of each tuple
   // dependent components (Selection.Dependent): per point the opacity scalar
-  // (2; in OpacityFrame) or r, g, b, tau (4), uploaded beside the points
+  // (2; in OpacityFrame) or r, g, b, tau (4), uploaded beside the points; of
+  // cell data, r, g, b, tau per drawn cell (constant in it) for both
   std::vector<float> PointValues;
+  std::vector<double> CellColourOpacity; // 2 dependent components of cell data: per drawn cell
   double OpacityRange[2] = { 0, 1 };
   ppi::ScalarFrame OpacityFrame;
   vtkDataArray* Scalars = nullptr; // this render's array (the RGBA of 4 dependent components)

@@ -144,13 +144,6 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   {
     vtkErrorMacro(<< skipped << " cells are not tetrahedra and are ignored");
   }
-  if (selection.Dependent && cellData)
-  {
-    vtkErrorMacro("Cannot integrate the array " << (scalars->GetName() ? scalars->GetName() : "")
-                                                << ": dependent components of cell data are not "
-                                                   "supported");
-    return false;
-  }
   const ppi::Attenuation convention =
     this->AttenuationConvention == 0 ? ppi::Attenuation::Linear : ppi::Attenuation::Logarithmic;
   // the selected values (two dependent components: the colour scalar here,
@@ -200,7 +193,7 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
         "Invalid volume property: ScalarOpacityUnitDistance must be positive and finite");
       return false;
     }
-    ppi::RGBTauValues(scalars, unit, convention, values);
+    ppi::RGBTauValues(scalars, unit, convention, values, cellData ? &cellIds : nullptr);
     mesh.Components = ppi::Layout::RGBTau;
     mesh.Values = values.data();
   }

@@ -28,7 +28,9 @@
 //                      the nodes, attenuation from a second scalar through the
 //                      opacity nodes; the parts between the crossings of both,
 //                      merged in ray order, integrated front to back
-//   PPI_DIRECT_RGBA    dependent components, 4: r, g, b, tau per point, linear
+//   PPI_DIRECT_RGBA    dependent components, 4: r, g, b, tau per point, linear;
+//                      with PPI_CELL_SCALARS (2 or 4 components of cell data)
+//                      r, g, b, tau per cell, constant
 // Output is premultiplied RGBA for back-to-front "over" blending.
 // Along this fragment's ray x(sigma) = x + sigma d each quantity is
 // q(x) + sigma q', q(x) interpolated over the face, q' from the cell (see the
@@ -348,7 +350,11 @@ void main()
   vec4 dValue = cellValue;
 #endif
 #endif
-#if defined(PPI_DIRECT_RGBA)
+#if defined(PPI_DIRECT_RGBA) && defined(PPI_CELL_SCALARS)
+  // dependent components of cell data: the cell's constant colour and attenuation
+  float zeta = exp(-max(cellValue.a, 0.0) * D);
+  gl_FragData[0] = vec4(cellValue.rgb * (1.0 - zeta), 1.0 - zeta);
+#elif defined(PPI_DIRECT_RGBA)
   // colour and attenuation linear along the segment: one step
   gl_FragData[0] = integrate(faceValue + tIn * dValue, faceValue + tOut * dValue, D);
 #elif defined(PPI_TWO_SCALARS)

@@ -141,10 +141,16 @@ void main()
   vec4 S = p[0].w * B[0] + p[1].w * B[1] + p[2].w * B[2] + p[3].w * B[3];
 #endif
 #if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
+#if defined(PPI_CELL_SCALARS)
+  // dependent components of cell data: the cell's r, g, b, tau at every corner
+  vec4 cellRGBTau = texelFetch(pointValueTexture, cell);
+  mat4 values = mat4(cellRGBTau, cellRGBTau, cellRGBTau, cellRGBTau);
+#else
   // column k: corner k's values
   mat4 values = mat4(texelFetch(pointValueTexture, int(ids.x)),
     texelFetch(pointValueTexture, int(ids.y)), texelFetch(pointValueTexture, int(ids.z)),
     texelFetch(pointValueTexture, int(ids.w)));
+#endif
   if (any(isnan(values[0] + values[1] + values[2] + values[3])) ||
     any(isinf(values[0] + values[1] + values[2] + values[3])))
   {
@@ -396,7 +402,11 @@ void main()
     intervalIndex = j;
 #if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
     faceValue = drawnValue[c];
+#if defined(PPI_CELL_SCALARS)
+    cellValue = values[0]; // constant: the cell's own
+#else
     cellValue = valueCell;
+#endif
 #endif
 #ifdef PPI_ISOSURFACES
     surface = surfaceOut;

@@ -5,7 +5,7 @@
 // distance <= 0, empty and one-node transfer functions, a window resize, two
 // windows, and ReleaseGraphicsResources followed by rendering again; iso
 // values outside the scalars' range or NaN, and isosurfaces of cell scalars;
-// dependent components of a layout VTK does not map (3, RGBA of double, cell data).
+// dependent components of a layout VTK does not map (3, RGBA of double, of point or cell data).
 //
 // PPIRenderTests TestBadInput CASE runs one case (one ctest each,
 // TestBadInput.CASE: Testing/Cxx/CMakeLists.txt lists the names of Cases
@@ -481,7 +481,7 @@ void DependentComponents()
     const char* What;
   } cases[] = { { 3, asDouble, false, 2, asDouble, "3 dependent components" },
     { 4, asDouble, false, 4, asFloat, "4 dependent components of type double" },
-    { 2, asDouble, true, 2, asDouble, "2 dependent components of cell data" } };
+    { 4, asDouble, true, 4, asFloat, "4 dependent components of cell data, type double" } };
   for (const auto& c : cases)
   {
     auto g = Cube();

@@ -12,6 +12,10 @@ TestProjectedTetrahedraVectorComponent scene (a tetrahedralized block of
   from both types, within 1/255 of the exact reference in both attenuation
   conventions; RGBA sampled per point from a transfer function that is linear
   over the data gives the one-scalar render of that function.
+* Cell data, 2 and 4 components: colour and attenuation constant in each
+  cell, every pixel both cover within 1/1024 (float) of the exact reference in
+  each integration mode; not the point-data image; 2 equal components give the
+  one-scalar cell image (ours and the reference).
 Writes build/Testing/Temporary/TestDependentComponents_*.png (ours | exact).
 Usage: TestDependentComponents.py [output dir]"""
 import os
@@ -19,7 +23,7 @@ import sys
 
 import numpy as np
 import vtk
-from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: F401
 
 import ppi_scenes as S
 from ppi_check import Checks
@@ -46,13 +50,16 @@ def linear_property():
     return prop
 
 
-def render(name, prop, parallel=False, mode=1, convention=0):
+def render(name, prop, parallel=False, mode=1, convention=0, cells=False):
     mapper = S.vtkPartialPreIntegrationMapper()
     mapper.AddObserver(vtk.vtkCommand.ErrorEvent, lambda *a: errors.append(name))
     mapper.SetIntegrationMode(mode)
     mapper.SetAttenuationConvention(convention)
     sc = S.Scene(grid, prop, mapper, size=(160, 160))
-    mapper.SetScalarModeToUsePointFieldData()
+    if cells:
+        mapper.SetScalarModeToUseCellFieldData()
+    else:
+        mapper.SetScalarModeToUsePointFieldData()
     mapper.SelectScalarArray(name)
     sc.default_view(azimuth=35, elevation=25, dolly=1.2)
     sc.camera.SetParallelProjection(parallel)
@@ -125,5 +132,59 @@ lin = sc.float_image()
 sc1 = render("y", linear_property())
 d = float(np.abs(lin - sc1.float_image()).max())
 check(d <= 1 / 255.0, "RGBA sampled from a function linear over the data = the one-scalar image (%.2e)" % d)
+
+# cell data: colour and attenuation constant in each cell, from the cell's
+# components (2: colour of component 0, attenuation of component 1; 4: direct
+# RGBA), every pixel both cover within 1/1024 of the exact reference (float)
+centres = vtk.vtkCellCenters()
+centres.SetInputData(grid)
+centres.Update()
+cxyz = vtk_to_numpy(centres.GetOutput().GetPoints().GetData()).astype(np.float64)
+cx, cy, cz = cxyz[:, 0], cxyz[:, 1], cxyz[:, 2]
+for name, values in (("cell_colour_opacity", np.stack([cy, cx], axis=1)),
+                     ("cell_same", np.stack([cy, cy], axis=1)), ("cell_y", cy),
+                     ("cell_rgba_u8", np.round(255 * np.stack(
+                         [cx / 10, cy / 10, 1 - cz / 10, 0.1 + 0.6 * cx / 10 * (1 - cz / 10)],
+                         axis=1)).astype(np.uint8))):
+    a = S.numpy_to_vtk(np.ascontiguousarray(values), deep=True)
+    a.SetName(name)
+    grid.GetCellData().AddArray(a)
+
+
+def render_cells(name, prop, mode=1):
+    return render(name, prop, mode=mode, cells=True)
+
+
+def cell_check(label, sc, name, png=None):
+    img = sc.float_image()
+    ref = exact(sc, name)
+    both = (img[..., 3] > 0) & (ref[..., 3] > 0)
+    err = float(np.abs(img - ref)[both].max()) if both.any() else 1.0
+    check(sc.mapper.GetLastRenderCellScalars() and both.sum() > 5000 and err <= 1 / 1024.0
+          and np.isfinite(img).all(),
+          "%s: cell data, %d pixels, float max error against exact %.2e (%.2f/1024) <= 1/1024"
+          % (label, both.sum(), err, err * 1024))
+    if png:
+        S.write_png(np.concatenate([img, ref], axis=1), os.path.join(out_dir, png))
+    return img, ref
+
+
+for mode, mode_name in ((1, "table"), (2, "exact"), (0, "average")):
+    sc = render_cells("cell_colour_opacity", S.two_component_property(), mode)
+    cell_two, _ = cell_check("2 components of cell data (%s)" % mode_name, sc, "cell_colour_opacity",
+                             png="TestDependentComponents_cells_2.png" if mode == 1 else None)
+    sc = render_cells("cell_rgba_u8", S.two_component_property(), mode)
+    cell_check("4 components (unsigned char) of cell data (%s)" % mode_name, sc, "cell_rgba_u8",
+               png="TestDependentComponents_cells_4.png" if mode == 1 else None)
+d = float(np.abs(cell_two - two).max())
+check(d > 10 / 1024.0, "2 components of cell data: not the point-data image (differs by %.3f)" % d)
+sc = render_cells("cell_same", S.two_component_property())
+same_img, same_ref = sc.float_image(), exact(sc, "cell_same")
+sc1 = render_cells("cell_y", S.two_component_property(dependent=False))
+d = float(np.abs(same_img - sc1.float_image()).max())
+dr = float(np.abs(same_ref - exact(sc1, "cell_y")).max())
+check(d <= 1 / 1024.0 and dr <= 1e-5,
+      "2 equal components of cell data = the one-scalar cell image (ours %.2e, the reference %.2e)"
+      % (d, dr))
 check(not errors, "no error for valid layouts (%s)" % errors)
 sys.exit(checks.finish())
