@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <numeric>
 
 namespace ppi
@@ -233,9 +234,13 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
         ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
         : -(g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
       // across a face, the neighbour is in front where the eye is on its side;
-      // folded over each other (the face says nothing), the one the priority
-      // (cell-centre) order puts in front: a soft edge, dropped first in a cycle
-      const bool front = neighbors[4 * c + k] >= 0 ? side < 0 : this->Rank[nb] > this->Rank[c];
+      // folded over each other (the face says nothing), as the reference
+      // composites them on the ray through the face's centroid (FoldedFront):
+      // a soft edge, dropped first in a cycle
+      const bool front = neighbors[4 * c + k] >= 0
+        ? side < 0
+        : this->FoldedFront(
+            planes, neighbors, c, k, static_cast<uint32_t>(nb), eye, direction, perspective, side);
       if (front)
       {
         this->Behind[c] |= static_cast<uint8_t>(1u << k);
@@ -425,10 +430,11 @@ bool DepthSorter::DropFoldedEdge(
   {
     this->Walked[c] = this->Walk;
     int32_t from = -1, face = -1;
-    for (int k = 0; k < 4 && from < 0; ++k)
+    // folded neighbours first: a cycle through one has a soft edge to drop
+    for (int pass = 0, k = 0; pass < 2 && from < 0; k = (k + 1) % 4, pass += k == 0)
     {
       const int32_t nb = Neighbor(neighbors[4 * c + k]);
-      if (nb < 0 || this->InDegree[nb] < 0)
+      if (nb < 0 || this->InDegree[nb] < 0 || (pass == 0) != (neighbors[4 * c + k] < -1))
       {
         continue;
       }
@@ -457,8 +463,11 @@ bool DepthSorter::DropFoldedEdge(
     this->Path.push_back({ static_cast<uint32_t>(from), face, c });
     c = static_cast<uint32_t>(from);
   }
-  // the cycle is the path from c's first visit on; drop a folded edge of it
+  // the cycle is the path from c's first visit on; drop its folded edge whose
+  // order was the least sure (FoldedFront), if it has one
   bool inCycle = false;
+  const Step* weakest = nullptr;
+  float least = 0;
   for (const Step& step : this->Path)
   {
     inCycle = inCycle || step.To == c;
@@ -468,18 +477,78 @@ bool DepthSorter::DropFoldedEdge(
     }
     if (inCycle && step.Face >= 0 && neighbors[4 * step.From + step.Face] < -1)
     {
-      this->Behind[step.From] &= static_cast<uint8_t>(~(1u << step.Face));
-      if (--this->InDegree[step.To] == 0)
+      const float sure = this->FoldedConfidence[this->FoldedIndex(4 * step.From + step.Face)];
+      if (!weakest || sure < least)
       {
-        // the scan has passed every cell: the heap must hold it
-        this->Heap.push_back(step.To);
-        std::push_heap(this->Heap.begin(), this->Heap.end(),
-          [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; });
+        weakest = &step;
+        least = sure;
       }
-      return true;
     }
   }
-  return false;
+  if (!weakest)
+  {
+    return false;
+  }
+  this->Behind[weakest->From] &= static_cast<uint8_t>(~(1u << weakest->Face));
+  if (--this->InDegree[weakest->To] == 0)
+  {
+    // the scan has passed every cell: the heap must hold it
+    this->Heap.push_back(weakest->To);
+    std::push_heap(this->Heap.begin(), this->Heap.end(),
+      [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; });
+  }
+  return true;
+}
+
+size_t DepthSorter::FoldedIndex(size_t slot) const
+{
+  return static_cast<size_t>(
+    std::lower_bound(this->FoldedSlots.begin(), this->FoldedSlots.end(), slot) -
+    this->FoldedSlots.begin());
+}
+
+bool DepthSorter::FoldedFront(const float* planes, const int32_t* neighbors, size_t c, int k,
+  uint32_t m, const double eye[3], const double direction[3], bool perspective, double side)
+{
+  // the ray through the shared face's centroid p, into the cells' side of it
+  const size_t index = this->FoldedIndex(4 * c + k);
+  const double* p = this->FoldedCentroids.data() + 3 * index;
+  double d[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    d[a] = perspective ? p[a] - eye[a] : direction[a];
+  }
+  const float* gk = planes + 16 * c + 4 * k;
+  const double into = gk[0] * d[0] + gk[1] * d[1] + gk[2] * d[2] > 0 ? 1.0 : -1.0;
+  // how far it runs in a cell from p, entered (or left) through face f there
+  auto length = [&](size_t cell, int f)
+  {
+    double t = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < 4; ++j)
+    {
+      const float* g = planes + 16 * cell + 4 * j;
+      const double rate = into * (g[0] * d[0] + g[1] * d[1] + g[2] * d[2]);
+      const double at = g[0] * p[0] + g[1] * p[1] + g[2] * p[2] + g[3];
+      if (j != f && rate < 0)
+      {
+        t = std::min(t, std::max(at, 0.0) / -rate);
+      }
+    }
+    return t;
+  };
+  int j = 0;
+  while (j < 3 && Neighbor(neighbors[4 * m + j]) != static_cast<int32_t>(c))
+  {
+    ++j;
+  }
+  const double own = length(c, k), other = length(m, j);
+  // the reference composites by midpoint: along this ray both segments end at
+  // p, so the shorter one is nearer the face; nearer the eye where the face
+  // looks at it (side < 0: rays enter both through it), farther otherwise
+  const bool shorter = other != own ? other < own : m < c;
+  this->FoldedConfidence[index] = static_cast<float>(
+    std::abs(other - own) / std::max({ other, own, std::numeric_limits<double>::min() }));
+  return (side < 0) == shorter;
 }
 }
 
@@ -646,7 +715,28 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
   // Delaunay: across each face link, the far corner outside the cell's circumsphere
   this->MeshCells = n;
   this->Delaunay = true;
-  this->Folded = std::any_of(neighbors, neighbors + 4 * n, [](int32_t nb) { return nb < -1; });
+  // folded links: each slot (4 * cell + face) with its face's centroid
+  this->FoldedSlots.clear();
+  this->FoldedCentroids.clear();
+  for (size_t slot = 0; slot < 4 * n; ++slot)
+  {
+    if (neighbors[slot] < -1)
+    {
+      this->FoldedSlots.push_back(static_cast<uint32_t>(slot));
+      const size_t c = slot / 4;
+      for (int a = 0; a < 3; ++a)
+      {
+        double sum = 0;
+        for (int j = 0; j < 4; ++j)
+        {
+          sum += j != static_cast<int>(slot % 4) ? points[stride * tets[4 * c + j] + a] : 0.0;
+        }
+        this->FoldedCentroids.push_back(sum / 3);
+      }
+    }
+  }
+  this->Folded = !this->FoldedSlots.empty();
+  this->FoldedConfidence.assign(this->FoldedSlots.size(), 0.0f);
   for (size_t c = 0; c < n && this->Delaunay; ++c)
   {
     for (int k = 0; k < 4 && this->Delaunay; ++k)

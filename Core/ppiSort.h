@@ -55,9 +55,12 @@ public:
    * goes first: SortPower's on a non-convex Delaunay mesh (a correct
    * visibility order of its own, so right also where nothing else decides),
    * Sort's (centroids) otherwise. Cells folded over each other (inverted:
-   * TetNeighbors) are linked in priority order by soft edges. Exact where
+   * TetNeighbors) are linked by soft edges, in the order the reference
+   * composites them on the ray through their shared face's centroid
+   * (segments ending at the face: the shorter one nearer it). Exact where
    * the relation is acyclic and cells do not overlap. Where the order is stuck,
-   * the cycle is walked: a soft edge of it gives way if it has one, otherwise
+   * the cycle is walked: its least sure soft edge (the two segments' lengths
+   * nearest alike) gives way if it has one, otherwise
    * its farthest cell in priority order goes (and counts as a cycle broken). planes: 16 floats per
    * cell, the barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face k is
    * opposite corner k); neighbors: 4 per cell (TetNeighbors); centroids and spheres as Sort and
@@ -144,6 +147,14 @@ private:
     uint32_t To;
   };
   std::vector<Step> Path;
+  // per mesh: the folded links (slots, sorted) and their faces' centroids;
+  // per frame: how sure each one's order is (the two segments' relative difference)
+  std::vector<uint32_t> FoldedSlots;
+  std::vector<double> FoldedCentroids;
+  std::vector<float> FoldedConfidence;
+  size_t FoldedIndex(size_t slot) const;
+  bool FoldedFront(const float* planes, const int32_t* neighbors, size_t c, int k, uint32_t m,
+    const double eye[3], const double direction[3], bool perspective, double side);
   std::vector<uint8_t> Behind; // per cell: bit k set if the neighbour across face k is in front
   std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;
 };
