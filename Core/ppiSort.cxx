@@ -201,7 +201,8 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   std::vector<uint32_t>& priority = this->Priority;
   // a convex mesh without folded cells: adjacency alone orders it, any order
   // of the free cells will do, and no priority is needed but for cycles
-  const bool plain = this->MeshCells == n && this->BoundaryCells == 0 && !this->Folded;
+  const bool folded = this->Folded && this->MeshCells == n;
+  const bool plain = this->MeshCells == n && this->BoundaryCells == 0 && !folded;
   if (this->Delaunay && this->MeshCells == n && this->BoundaryCells == n)
   {
     this->SortPower(spheres, centroids, n, eye, direction, perspective, priority);
@@ -225,9 +226,9 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
     for (int k = 0; k < 4; ++k)
     {
       const int32_t nb = Neighbor(neighbors[4 * c + k]);
-      if (nb < 0)
+      if (nb < 0 || (neighbors[4 * c + k] < -1 && !folded))
       {
-        continue;
+        continue; // boundary, or folded links SetMesh has not seen
       }
       const float* g = planes + 16 * c + 4 * k;
       const double side = perspective
