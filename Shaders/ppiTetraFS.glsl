@@ -81,6 +81,18 @@ float nodePosition(int i)
   return texelFetch(nodePositions, i).r;
 }
 
+// The index of the first of count sorted positions above s, searched from
+// index `from` on (the first node > s, or count).
+int firstAbove(samplerBuffer positions, int count, int from, float s)
+{
+  int i = from;
+  while (i < count && texelFetch(positions, i).r <= s)
+  {
+    ++i;
+  }
+  return i;
+}
+
 // The transfer function at s, given upper = the index of the first node > s.
 // Written without branches: a CPU renderer (llvmpipe) pays for every branch
 // of a shader whether it is taken or not.
@@ -323,19 +335,11 @@ void main()
   float D = (tOut - tIn) * length(d);
   float sF = faceScalarNear.x + tIn * dScalarNear.x;
   float sB = faceScalarNear.x + tOut * dScalarNear.x;
-#ifdef PPI_NODES
+#if defined(PPI_NODES) || defined(PPI_TWO_SCALARS)
   // not split, and nodes cut some cells: the first nodes > sF and > sB, from
   // the cell's first interval (no iteration where no node cuts the cell)
-  int upperF = intervalIndex;
-  int upperB = intervalIndex;
-  while (upperF < nodeCount && nodePosition(upperF) <= sF)
-  {
-    ++upperF;
-  }
-  while (upperB < nodeCount && nodePosition(upperB) <= sB)
-  {
-    ++upperB;
-  }
+  int upperF = firstAbove(nodePositions, nodeCount, intervalIndex, sF);
+  int upperB = firstAbove(nodePositions, nodeCount, intervalIndex, sB);
   vec4 front = transferFunctionAt(sF, upperF);
   vec4 back = transferFunctionAt(sB, upperB);
 #else
@@ -366,27 +370,9 @@ void main()
     // of nodes), integrating and compositing the parts front to back
     float oF = faceValue.x + tIn * dValue.x;
     float oB = faceValue.x + tOut * dValue.x;
-    int upperF = intervalIndex; // the colour nodes: from the cell's first interval
-    int upperB = intervalIndex;
-    while (upperF < nodeCount && nodePosition(upperF) <= sF)
-    {
-      ++upperF;
-    }
-    while (upperB < nodeCount && nodePosition(upperB) <= sB)
-    {
-      ++upperB;
-    }
-    int oUpperF = 0;
-    int oUpperB = 0;
-    while (oUpperF < opacityCount && texelFetch(opacityPositions, oUpperF).r <= oF)
-    {
-      ++oUpperF;
-    }
-    while (oUpperB < opacityCount && texelFetch(opacityPositions, oUpperB).r <= oB)
-    {
-      ++oUpperB;
-    }
-    vec3 cBack = transferFunctionAt(sB, upperB).rgb;
+    int oUpperF = firstAbove(opacityPositions, opacityCount, 0, oF);
+    int oUpperB = firstAbove(opacityPositions, opacityCount, 0, oB);
+    vec3 cBack = back.rgb;
     float tBack = opacityAt(oB, oUpperB);
     // the colour family: next node cNode, cLeft nodes to cross; the current
     // line from (fc0, c0) to the next crossing (fc1, c1)
@@ -399,7 +385,7 @@ void main()
     int oLeft = oUp ? oUpperB - oUpperF : oUpperF - oUpperB;
     float oPer = oB != oF ? 1.0 / (oB - oF) : 0.0;
     float fc0 = 0.0;
-    vec3 c0 = transferFunctionAt(sF, upperF).rgb;
+    vec3 c0 = front.rgb;
     float ft0 = 0.0;
     float t0 = opacityAt(oF, oUpperF);
     vec4 value = vec4(c0, t0);
