@@ -38,20 +38,7 @@ DEFAULT_DATA = os.environ.get("PPI_DATA_DIR", os.path.join(HERE, "..", "..", "sh
 
 
 # ---------------------------------------------------------------- scenes
-def tf_property(color_nodes, opacity_nodes, unit_distance):
-    prop = vtk.vtkVolumeProperty()
-    c = vtk.vtkColorTransferFunction()
-    for n in color_nodes:
-        c.AddRGBPoint(*n)
-    o = vtk.vtkPiecewiseFunction()
-    for n in opacity_nodes:
-        o.AddPoint(*n)
-    prop.SetColor(c)
-    prop.SetScalarOpacity(o)
-    prop.SetScalarOpacityUnitDistance(unit_distance)
-    prop.ShadeOff()
-    prop.SetInterpolationTypeToLinear()
-    return prop
+tf_property = S.tf_property  # (its home is ppi_scenes)
 
 
 def single_tet(scalars):

@@ -37,16 +37,7 @@ errors = []
 
 def linear_property():
     """The function the rgba_linear points sample: linear in Y over [0, 10]."""
-    opacity = vtk.vtkPiecewiseFunction()
-    opacity.AddPoint(0.0, 0.05)
-    opacity.AddPoint(10.0, 0.55)
-    color = vtk.vtkColorTransferFunction()
-    color.AddRGBPoint(0.0, 0.0, 1.0, 0.5)
-    color.AddRGBPoint(10.0, 1.0, 0.0, 0.5)
-    prop = vtk.vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(2.0)
+    prop = S.tf_property([(0.0, 0.0, 1.0, 0.5), (10.0, 1.0, 0.0, 0.5)], [(0.0, 0.05), (10.0, 0.55)], 2.0)
     return prop
 
 

@@ -239,25 +239,30 @@ def vector_component_block(blocks=10):
     return grid
 
 
+def tf_property(color_nodes, opacity_nodes, unit_distance):
+    """A volume property from colour nodes (x, r, g, b) and opacity nodes (x, opacity)."""
+    prop = vtk.vtkVolumeProperty()
+    c = vtk.vtkColorTransferFunction()
+    for n in color_nodes:
+        c.AddRGBPoint(*n)
+    o = vtk.vtkPiecewiseFunction()
+    for n in opacity_nodes:
+        o.AddPoint(*n)
+    prop.SetColor(c)
+    prop.SetScalarOpacity(o)
+    prop.SetScalarOpacityUnitDistance(unit_distance)
+    prop.ShadeOff()
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
 def two_component_property(dependent=True):
     """The dependent-component scenes' property (vector_component_block): colour
     of component 0 (Y) and opacity of component 1 (X), both bending inside
     the data, so segments cross nodes of both; unit distance 2;
     IndependentComponents off unless `dependent` is False."""
-    opacity = vtk.vtkPiecewiseFunction()          # of X (component 1)
-    opacity.AddPoint(0.0, 0.0)
-    opacity.AddPoint(4.0, 0.8)                    # bends: cells are cut by opacity nodes
-    opacity.AddPoint(7.0, 0.1)
-    opacity.AddPoint(10.0, 0.5)
-    color = vtk.vtkColorTransferFunction()        # of Y (component 0)
-    color.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
-    color.AddRGBPoint(3.5, 0.9, 0.3, 0.1)         # ... and by colour nodes
-    color.AddRGBPoint(6.5, 0.1, 0.2, 0.9)
-    color.AddRGBPoint(10.0, 0.0, 1.0, 0.0)
-    prop = vtk.vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(2.0)
+    prop = tf_property([(0.0, 0.0, 0.0, 0.0), (3.5, 0.9, 0.3, 0.1), (6.5, 0.1, 0.2, 0.9), (10.0, 0.0, 1.0, 0.0)],
+                       [(0.0, 0.0), (4.0, 0.8), (7.0, 0.1), (10.0, 0.5)], 2.0)  # both bend inside the data
     prop.SetIndependentComponents(not dependent)
     return prop
 
