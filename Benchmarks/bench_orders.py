@@ -54,7 +54,7 @@ def meshes(data):
     if not os.path.isdir(data):
         print("no data directory %s: real datasets skipped" % data)
         return out
-    real = {name: (build, prop, view) for name, build, prop, view, _, _ in B.scenes(data, False)
+    real = {name: (build, prop, view) for name, build, prop, view, *_ in B.scenes(data, False)
             if name in ("bluntfin", "combustor", "spx", "disk_out_ref")}
     for name, (build, prop, (az, el, dolly)) in real.items():
         out.append((name, build, prop, [(az, el, dolly), (az + 110, el - 40, dolly), (az + 200, el + 35, dolly)]))
