@@ -4,8 +4,8 @@
 // mesh (a jittered cube grid, 6 tetrahedra per hexahedron, about as many
 // cells) with its real adjacency: the default order as the mapper makes it
 // each frame, the per-mesh set-up (neighbours, boundary) timed apart.
+#include "ppiJitteredGrid.h"
 #include "ppiSort.h"
-#include "ppiTetra.h"
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -50,50 +50,12 @@ int main(int argc, char** argv)
 
   // a convex mesh: m^3 jittered grid nodes, 6 (m-1)^3 tetrahedra
   const int m = static_cast<int>(std::cbrt(n / 6.0)) + 2;
-  std::vector<float> pts(4 * m * m * m);
-  std::uniform_real_distribution<float> jit(-0.2f, 0.2f);
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k)
-      {
-        const int id = (i * m + j) * m + k, ijk[3] = { i, j, k };
-        for (int a = 0; a < 3; ++a)
-          pts[4 * id + a] =
-            (ijk[a] + ((ijk[a] > 0 && ijk[a] < m - 1) ? jit(rng) : 0.f)) / (m - 1) - 0.5f;
-      }
+  std::vector<float> pts, cen, pl;
   std::vector<uint32_t> tets;
-  const int step[3] = { m * m, m, 1 },
-            perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
-              { 2, 1, 0 } };
-  for (int i = 0; i + 1 < m; ++i)
-    for (int j = 0; j + 1 < m; ++j)
-      for (int k = 0; k + 1 < m; ++k)
-        for (const auto& p : perms)
-        {
-          const uint32_t v0 = (i * m + j) * m + k, v1 = v0 + step[p[0]], v2 = v1 + step[p[1]];
-          const uint32_t t[4] = { v0, v1, v2, v2 + static_cast<uint32_t>(step[p[2]]) };
-          tets.insert(tets.end(), t, t + 4);
-        }
+  std::vector<double> sp;
+  ppi_test::JitteredGrid(m, rng, pts, tets);
+  ppi_test::CellGeometry(pts, tets, cen, pl, sp);
   const size_t nt = tets.size() / 4;
-  std::vector<float> cen(3 * nt), pl(16 * nt);
-  std::vector<double> sp(4 * nt);
-  for (size_t t = 0; t < nt; ++t)
-  {
-    double q[4][3], g[16], centre[3], power;
-    for (int k = 0; k < 4; ++k)
-      for (int a = 0; a < 3; ++a)
-        q[k][a] = pts[4 * tets[4 * t + k] + a];
-    ppi::TetHalfSpaces(q, g);
-    ppi::TetPowerSphere(q, centre, power);
-    for (int a = 0; a < 3; ++a)
-    {
-      cen[3 * t + a] = static_cast<float>(0.25 * (q[0][a] + q[1][a] + q[2][a] + q[3][a]));
-      sp[4 * t + a] = centre[a];
-    }
-    sp[4 * t + 3] = power;
-    for (int k = 0; k < 16; ++k)
-      pl[16 * t + k] = static_cast<float>(g[k]);
-  }
   std::vector<int32_t> nbr;
   auto s0 = std::chrono::steady_clock::now();
   ppi::TetNeighbors(tets.data(), nt, nbr, pl.data());

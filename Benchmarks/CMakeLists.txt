@@ -6,4 +6,5 @@
 # build/bin/BenchSort [cells]: times the per-frame visibility sorts
 add_executable(BenchSort BenchSort.cxx)
 target_link_libraries(BenchSort PRIVATE PPICore)
+target_include_directories(BenchSort PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx") # ppiJitteredGrid.h
 target_compile_options(BenchSort PRIVATE ${ppi_warnings})

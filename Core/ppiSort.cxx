@@ -1,4 +1,5 @@
 #include "ppiSort.h"
+#include "ppiParallel.h"
 
 #include <algorithm>
 #include <array>
@@ -90,7 +91,7 @@ size_t DepthSorter::MemoryBytes() const
   {
     words += v->capacity();
   }
-  return 4 * words + this->Behind.capacity();
+  return 4 * words + this->Behind.capacity() + this->NeighborFaces.capacity();
 }
 
 void DepthSorter::RadixSort(std::vector<uint32_t>& order)
@@ -218,37 +219,77 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   }
   // edges: cell -> the neighbours in front of it (the eye is outside their
   // shared face); soft ones between cells folded over each other, the first
-  // to give way in a cycle
-  this->InDegree.assign(n, 0);
-  this->Behind.assign(n, 0);
-  for (size_t c = 0; c < n; ++c)
+  // to give way in a cycle. Each cell decides its own faces (Behind), then
+  // counts the neighbours that have it in front (InDegree: the cells it
+  // waits for): two passes over the cells split across threads, each writing
+  // only its own cells
+  this->InDegree.resize(n);
+  this->Behind.resize(n);
+  if (folded)
   {
-    for (int k = 0; k < 4; ++k)
-    {
-      const int32_t nb = Neighbor(neighbors[4 * c + k]);
-      if (nb < 0 || (neighbors[4 * c + k] < -1 && !folded))
-      {
-        continue; // boundary, or folded links SetMesh has not seen
-      }
-      const float* g = planes + 16 * c + 4 * k;
-      const double side = perspective
-        ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
-        : -(g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2]);
-      // across a face, the neighbour is in front where the eye is on its side;
-      // folded over each other (the face says nothing), as the reference
-      // composites them on the ray through the face's centroid (FoldedFront):
-      // a soft edge, dropped first in a cycle
-      const bool front = neighbors[4 * c + k] >= 0
-        ? side < 0
-        : this->FoldedFront(
-            planes, neighbors, c, k, static_cast<uint32_t>(nb), eye, direction, perspective, side);
-      if (front)
-      {
-        this->Behind[c] |= static_cast<uint8_t>(1u << k);
-        ++this->InDegree[nb];
-      }
-    }
+    this->FoldedConfidence.resize(this->FoldedSlots.size());
   }
+  // the side of a face's plane g the eye is on: g . (eye, 1), or -g . (direction, 0)
+  const double e[4] = { perspective ? eye[0] : -direction[0], perspective ? eye[1] : -direction[1],
+    perspective ? eye[2] : -direction[2], perspective ? 1.0 : 0.0 };
+  uint8_t* behindOut = this->Behind.data();
+  int32_t* waitsOut = this->InDegree.data();
+  const uint8_t* faceOf = this->MeshCells == n ? this->NeighborFaces.data() : nullptr;
+  ParallelFor(n, 32768,
+    [=](size_t, size_t begin, size_t end)
+    {
+      for (size_t c = begin; c < end; ++c)
+      {
+        uint8_t behind = 0;
+        for (int k = 0; k < 4; ++k)
+        {
+          const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
+          if (nb < 0 || (code < -1 && !folded))
+          {
+            continue; // boundary, or folded links SetMesh has not seen
+          }
+          // across a face, the neighbour is in front where the eye is on its
+          // side; folded over each other (the face says nothing), as the
+          // reference composites them on the ray through the face's centroid
+          // (FoldedFront)
+          const float* g = planes + 16 * c + 4 * k;
+          const double side = g[0] * e[0] + g[1] * e[1] + g[2] * e[2] + g[3] * e[3];
+          bool front = side < 0;
+          if (code < -1)
+          {
+            float sure = 0;
+            front = this->FoldedFront(
+              planes, neighbors, c, k, static_cast<uint32_t>(nb), eye, direction, perspective, side, &sure);
+            this->FoldedConfidence[this->FoldedIndex(4 * c + k)] = sure;
+          }
+          behind |= front ? static_cast<uint8_t>(1u << k) : 0;
+        }
+        behindOut[c] = behind;
+      }
+    });
+  ParallelFor(n, 32768,
+    [=](size_t, size_t begin, size_t end)
+    {
+      for (size_t c = begin; c < end; ++c)
+      {
+        int32_t waits = 0;
+        for (int k = 0; k < 4; ++k)
+        {
+          const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
+          if (nb < 0 || (code < -1 && !folded))
+          {
+            continue;
+          }
+          int j = faceOf ? faceOf[4 * c + k] : 0;
+          while (!faceOf && j < 3 && Neighbor(neighbors[4 * nb + j]) != static_cast<int32_t>(c))
+          {
+            ++j;
+          }
+          waits += (behindOut[nb] >> j) & 1; // nb has c in front: c waits for it
+        }
+        waitsOut[c] = waits;
+      }
+    });
   if (plain)
   {
     return this->SortPlain(neighbors, centroids, n, eye, direction, perspective, order);
@@ -377,6 +418,26 @@ size_t DepthSorter::SortPlain(const int32_t* neighbors, const float* centroids, 
       this->InDegree[this->Priority[oldest]] = -1;
       order.push_back(this->Priority[oldest]);
       ++cycles;
+    }
+    // the queue ahead is known: fetch what its cells will read (their
+    // neighbours and faces 16 ahead, the neighbours' counts 8 ahead)
+    if (head + 16 < order.size())
+    {
+      const uint32_t ahead = order[head + 16];
+      __builtin_prefetch(neighbors + 4 * ahead);
+      __builtin_prefetch(this->Behind.data() + ahead);
+    }
+    if (head + 8 < order.size())
+    {
+      const uint32_t ahead = order[head + 8];
+      for (int k = 0; k < 4; ++k)
+      {
+        const int32_t nb = neighbors[4 * ahead + k];
+        if (nb >= 0)
+        {
+          __builtin_prefetch(this->InDegree.data() + nb, 1);
+        }
+      }
     }
     const uint32_t c = order[head];
     for (int k = 0; k < 4; ++k)
@@ -509,7 +570,8 @@ size_t DepthSorter::FoldedIndex(size_t slot) const
 }
 
 bool DepthSorter::FoldedFront(const float* planes, const int32_t* neighbors, size_t c, int k,
-  uint32_t m, const double eye[3], const double direction[3], bool perspective, double side)
+  uint32_t m, const double eye[3], const double direction[3], bool perspective, double side,
+  float* sure) const
 {
   // the ray through the shared face's centroid p, into the cells' side of it
   const size_t index = this->FoldedIndex(4 * c + k);
@@ -547,7 +609,7 @@ bool DepthSorter::FoldedFront(const float* planes, const int32_t* neighbors, siz
   // p, so the shorter one is nearer the face; nearer the eye where the face
   // looks at it (side < 0: rays enter both through it), farther otherwise
   const bool shorter = other != own ? other < own : m < c;
-  this->FoldedConfidence[index] = static_cast<float>(
+  *sure = static_cast<float>(
     std::abs(other - own) / std::max({ other, own, std::numeric_limits<double>::min() }));
   return (side < 0) == shorter;
 }
@@ -737,6 +799,19 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
     }
   }
   this->Folded = !this->FoldedSlots.empty();
+  // each face's index in the neighbour across it
+  this->NeighborFaces.assign(4 * n, 0);
+  for (size_t slot = 0; slot < 4 * n; ++slot)
+  {
+    const int32_t nb = Neighbor(neighbors[slot]);
+    for (uint8_t j = 0; nb >= 0 && j < 4; ++j)
+    {
+      if (Neighbor(neighbors[4 * static_cast<size_t>(nb) + j]) == static_cast<int32_t>(slot / 4))
+      {
+        this->NeighborFaces[slot] = j;
+      }
+    }
+  }
   this->FoldedConfidence.assign(this->FoldedSlots.size(), 0.0f);
   for (size_t c = 0; c < n && this->Delaunay; ++c)
   {
@@ -1155,48 +1230,82 @@ void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, 
   const std::vector<float>& nodes, const double* scalarPlanes, const double eye[3],
   const double direction[3], bool perspective, std::vector<uint32_t>& pieces)
 {
-  pieces.clear(); // keeps its capacity: no allocation once grown
-  const auto add = [&pieces](uint32_t cell, uint32_t interval)
+  // a cut cell has one piece per interval it spans: each chunk of the order
+  // counts its pieces, then fills its own part of the list
+  const size_t n = order.size(), grain = 32768;
+  const size_t chunks = ParallelBlocks(n, grain);
+  std::vector<size_t> start(chunks + 1, 0);
+  ParallelFor(n, grain,
+    [&](size_t chunk, size_t begin, size_t end)
+    {
+      size_t count = 0;
+      for (size_t i = begin; i < end; ++i)
+      {
+        if (i + 16 < end)
+        {
+          __builtin_prefetch(cellNodes + 2 * order[i + 16]); // cells in visibility order: far apart
+        }
+        const uint32_t c = order[i], lo = cellNodes[2 * c], hi = cellNodes[2 * c + 1];
+        count += split && lo < hi ? hi - lo + 1 : 1;
+      }
+      start[chunk + 1] = 2 * count;
+    });
+  for (size_t chunk = 0; chunk < chunks; ++chunk)
   {
-    pieces.push_back(cell);
-    pieces.push_back(interval);
-  };
-  for (const uint32_t c : order)
-  {
-    const uint32_t lo = cellNodes[2 * c], hi = cellNodes[2 * c + 1];
-    if (!split || lo >= hi)
-    {
-      add(c, lo);
-      continue;
-    }
-    // the cell's scalar at the eye (perspective) or its rate along the view
-    const double* p = scalarPlanes + 4 * c;
-    const double value = perspective
-      ? p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3]
-      : p[0] * direction[0] + p[1] * direction[1] + p[2] * direction[2];
-    // the interval holding that value (parallel: above all when s grows along the view)
-    uint32_t holding;
-    if (perspective)
-    {
-      holding =
-        static_cast<uint32_t>(std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
-    }
-    else
-    {
-      holding = value > 0.0 ? 0 : static_cast<uint32_t>(nodes.size()) + 1;
-    }
-    for (uint32_t j = hi; j >= lo && j > holding; --j)
-    {
-      add(c, j | PieceClip);
-    }
-    for (uint32_t j = lo; j <= hi && j < holding; ++j)
-    {
-      add(c, j | PieceClip);
-    }
-    if (holding >= lo && holding <= hi)
-    {
-      add(c, holding | PieceClip);
-    }
+    start[chunk + 1] += start[chunk];
   }
+  pieces.resize(start[chunks]); // keeps its capacity: no allocation once grown
+  ParallelFor(n, grain,
+    [&](size_t chunk, size_t begin, size_t end)
+    {
+      uint32_t* out = pieces.data() + start[chunk];
+      const auto add = [&out](uint32_t cell, uint32_t interval)
+      {
+        *out++ = cell;
+        *out++ = interval;
+      };
+      for (size_t i = begin; i < end; ++i)
+      {
+        if (i + 16 < end)
+        {
+          __builtin_prefetch(cellNodes + 2 * order[i + 16]);
+          __builtin_prefetch(scalarPlanes + 4 * order[i + 16]);
+        }
+        const uint32_t c = order[i], lo = cellNodes[2 * c], hi = cellNodes[2 * c + 1];
+        if (!split || lo >= hi)
+        {
+          add(c, lo);
+          continue;
+        }
+        // the cell's scalar at the eye (perspective) or its rate along the view
+        const double* p = scalarPlanes + 4 * c;
+        const double value = perspective
+          ? p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3]
+          : p[0] * direction[0] + p[1] * direction[1] + p[2] * direction[2];
+        // the interval holding that value (parallel: above all when s grows along the view)
+        uint32_t holding;
+        if (perspective)
+        {
+          holding = static_cast<uint32_t>(
+            std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
+        }
+        else
+        {
+          holding = value > 0.0 ? 0 : static_cast<uint32_t>(nodes.size()) + 1;
+        }
+        for (uint32_t j = hi; j >= lo && j > holding; --j)
+        {
+          add(c, j | PieceClip);
+        }
+        for (uint32_t j = lo; j <= hi && j < holding; ++j)
+        {
+          add(c, j | PieceClip);
+        }
+        if (holding >= lo && holding <= hi)
+        {
+          add(c, holding | PieceClip);
+        }
+      }
+    });
 }
 }

@@ -153,9 +153,12 @@ private:
   std::vector<double> FoldedCentroids;
   std::vector<float> FoldedConfidence;
   size_t FoldedIndex(size_t slot) const;
+  // whether m is in front of c (folded over c's face k); sure: how sure (FoldedConfidence)
   bool FoldedFront(const float* planes, const int32_t* neighbors, size_t c, int k, uint32_t m,
-    const double eye[3], const double direction[3], bool perspective, double side);
+    const double eye[3], const double direction[3], bool perspective, double side,
+    float* sure) const;
   std::vector<uint8_t> Behind; // per cell: bit k set if the neighbour across face k is in front
+  std::vector<uint8_t> NeighborFaces; // per mesh, per face: its index in the neighbour across it
   std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;
 };
 

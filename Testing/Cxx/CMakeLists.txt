@@ -18,6 +18,12 @@ target_compile_options(TestPieceOrder PRIVATE ${ppi_warnings})
 add_test(NAME TestPieceOrder COMMAND TestPieceOrder)
 set_tests_properties(TestPieceOrder PROPERTIES LABELS "core")
 
+add_executable(TestParallelPasses TestParallelPasses.cxx)
+target_link_libraries(TestParallelPasses PRIVATE PPICore)
+target_compile_options(TestParallelPasses PRIVATE ${ppi_warnings})
+add_test(NAME TestParallelPasses COMMAND TestParallelPasses)
+set_tests_properties(TestParallelPasses PROPERTIES LABELS "core")
+
 # Rendering tests: one driver, one ctest each (need an OpenGL context: xvfb-run).
 set(ppi_render_tests
   TestSingleTetrahedron.cxx
