@@ -377,6 +377,7 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
   auto worker = [&]()
   {
     std::vector<Hit> hits;
+    std::vector<std::pair<double, int>> layerHits;
     for (int k = next++; k < nbands; k = next++)
     {
       hits.clear();
@@ -489,6 +490,36 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
           c /= len;
         }
         double acc[4] = { 0, 0, 0, 0 };
+        // translucent layers on this ray, front to back (ray parameter, index)
+        std::vector<std::pair<double, int>>& layers = layerHits;
+        layers.clear();
+        for (int l = 0; l < view.NumberOfLayers; ++l)
+        {
+          const double* g = view.Layers[l].Plane;
+          double at = g[3], rate = 0;
+          for (int c = 0; c < 3; ++c)
+          {
+            at += g[c] * nw[c] / nw[3];
+            rate += g[c] * (fw[c] / fw[3] - nw[c] / nw[3]);
+          }
+          const double t = rate != 0 ? -at / rate : -1.0;
+          if (t >= 0 && t < tLimit[static_cast<size_t>(pixel)])
+          {
+            layers.emplace_back(t, l);
+          }
+        }
+        std::sort(layers.begin(), layers.end());
+        size_t nextLayer = 0;
+        auto compositeLayer = [&](int l)
+        {
+          const Layer& layer = view.Layers[l];
+          const double a = layer.Opacity, keep = 1.0 - acc[3];
+          for (int c = 0; c < 3; ++c)
+          {
+            acc[c] += keep * a * layer.Colour[c];
+          }
+          acc[3] += keep * a;
+        };
         for (; h < hits.size() && hits[h].Pixel == pixel; ++h)
         {
           // the cell's scalar gradient: the normal of its isosurfaces, turned
@@ -533,19 +564,56 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
             }
           }
           const Hit& hit = hits[h];
-          const double D = (hit.TOut - hit.TIn) * len;
-          if (layout == Layout::ColourOpacity)
+          // the part of the segment from t0 to t1 (scalars and values linear along it)
+          auto part = [&](double t0, double t1)
           {
-            CompositeSegment2(tf, *opacity, hit.SIn, hit.SOut, hit.VIn[0], hit.VOut[0], D, acc);
-          }
-          else if (layout == Layout::RGBTau)
+            const double span = hit.TOut - hit.TIn;
+            const double f0 = span > 0 ? (t0 - hit.TIn) / span : 0.0;
+            const double f1 = span > 0 ? (t1 - hit.TIn) / span : 1.0;
+            const double D = (t1 - t0) * len;
+            const double s0 = hit.SIn + f0 * (hit.SOut - hit.SIn);
+            const double s1 = hit.SIn + f1 * (hit.SOut - hit.SIn);
+            std::array<double, 4> v0, v1;
+            for (int c = 0; c < 4; ++c)
+            {
+              v0[c] = hit.VIn[c] + f0 * (hit.VOut[c] - hit.VIn[c]);
+              v1[c] = hit.VIn[c] + f1 * (hit.VOut[c] - hit.VIn[c]);
+            }
+            if (layout == Layout::ColourOpacity)
+            {
+              CompositeSegment2(tf, *opacity, s0, s1, v0[0], v1[0], D, acc);
+            }
+            else if (layout == Layout::RGBTau)
+            {
+              CompositeLinear(v0, v1, D, acc);
+            }
+            else
+            {
+              CompositeSegment(tf, s0, s1, D, acc, surfaces, normal, cellToEye);
+            }
+          };
+          // the layers in front of the segment, then the segment cut at those inside it
+          for (; nextLayer < layers.size() && layers[nextLayer].first <= hit.TIn; ++nextLayer)
           {
-            CompositeLinear(hit.VIn, hit.VOut, D, acc);
+            compositeLayer(layers[nextLayer].second);
           }
-          else
+          if (nextLayer == layers.size() || layers[nextLayer].first >= hit.TOut)
           {
-            CompositeSegment(tf, hit.SIn, hit.SOut, D, acc, surfaces, normal, cellToEye);
+            part(hit.TIn, hit.TOut); // the whole segment: bit for bit as without layers
+            continue;
           }
+          double from = hit.TIn;
+          for (; nextLayer < layers.size() && layers[nextLayer].first < hit.TOut; ++nextLayer)
+          {
+            part(from, layers[nextLayer].first);
+            compositeLayer(layers[nextLayer].second);
+            from = layers[nextLayer].first;
+          }
+          part(from, hit.TOut);
+        }
+        for (; nextLayer < layers.size(); ++nextLayer)
+        {
+          compositeLayer(layers[nextLayer].second); // behind the volume
         }
         for (int c = 0; c < 4; ++c)
         {

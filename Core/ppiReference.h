@@ -71,6 +71,16 @@ struct Mesh
   const double* Values = nullptr;     // ColourOpacity: 1 per point (tet); RGBTau: 4 per point (tet)
 };
 
+/// A translucent plane (another actor's surface, a slice): where a ray
+/// crosses it, composited as one layer of this colour and opacity between the
+/// volume in front and behind (the emission-absorption integral cut there).
+struct Layer
+{
+  double Plane[4] = { 0, 0, 1, 0 }; // a x + b y + c z + d = 0, world coordinates
+  double Colour[3] = { 1, 1, 1 };
+  double Opacity = 0.5;
+};
+
 /// The pixel grid and camera: rays through pixel centres from the near plane
 /// (NDC z = -1) to the far plane (z = +1); pixel (0,0) is the bottom left.
 struct View
@@ -81,6 +91,10 @@ struct View
   /// Optional window depth (0..1, Width*Height, row 0 at the bottom) of opaque
   /// geometry: each ray stops there. nullptr or 1: nothing opaque.
   const float* Depth = nullptr;
+  /// Optional translucent planes, composited where rays through the volume
+  /// cross them, in depth order with the volume (pixels no cell covers stay empty).
+  const Layer* Layers = nullptr;
+  int NumberOfLayers = 0;
 };
 
 /// Renders premultiplied RGBA (Width*Height*4 floats, row 0 at the bottom) over

@@ -113,28 +113,35 @@ void vtkPartialPreIntegrationMapper::GetLastCellOrder(vtkIdTypeArray* ids)
 // view, cut the cells that nodes (and iso values) cut into pieces, draw them
 // into a float image and composite it over the renderer's. Internals has one
 // method per phase.
-bool vtkPartialPreIntegrationMapper::AvoidDepthPeelingForVolumes(vtkRenderer* renderer)
+namespace
 {
-  if (!renderer || !renderer->GetUseDepthPeeling() || !renderer->GetUseDepthPeelingForVolumes())
-  {
-    return false;
-  }
-  bool translucent = false;
+// Visible translucent geometry other than volumes.
+bool HasTranslucentGeometry(vtkRenderer* renderer)
+{
   vtkPropCollection* props = renderer->GetViewProps();
   vtkCollectionSimpleIterator it;
   props->InitTraversal(it);
   while (vtkProp* prop = props->GetNextProp(it))
   {
-    translucent = translucent ||
-      (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) &&
-        prop->HasTranslucentPolygonalGeometry());
+    if (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) &&
+      prop->HasTranslucentPolygonalGeometry())
+    {
+      return true;
+    }
   }
-  if (!translucent)
+  return false;
+}
+}
+
+bool vtkPartialPreIntegrationMapper::AvoidDepthPeelingForVolumes(vtkRenderer* renderer)
+{
+  if (!renderer || !renderer->GetUseDepthPeeling() || !renderer->GetUseDepthPeelingForVolumes() ||
+    !HasTranslucentGeometry(renderer))
   {
     return false;
   }
   renderer->SetUseDepthPeelingForVolumes(false);
-  vtkWarningMacro("Depth peeling for volumes is not supported with translucent geometry: turned "
+  vtkWarningMacro("This stage of depth peeling for volumes is not known to the mapper: turned "
                   "off for this renderer (UseDepthPeelingForVolumes; in ParaView the view's Depth "
                   "Peeling for Volumes); the volume is drawn after the translucent geometry, over "
                   "it, not ordered with it");
@@ -143,8 +150,8 @@ bool vtkPartialPreIntegrationMapper::AvoidDepthPeelingForVolumes(vtkRenderer* re
 
 namespace
 {
-// Whether VTK's dual depth peeling is drawing this volume inside its peels.
-bool InsideDepthPeeling(vtkVolume* volume)
+// VTK's dual depth peeling, when it draws this volume inside its peels.
+vtkOpenGLRenderPass* DepthPeelingPass(vtkVolume* volume)
 {
   vtkInformation* keys = volume->GetPropertyKeys();
   vtkInformationObjectBaseVectorKey* passes = vtkOpenGLRenderPass::RenderPasses();
@@ -153,10 +160,10 @@ bool InsideDepthPeeling(vtkVolume* volume)
     vtkObjectBase* pass = passes->Get(keys, i);
     if (pass && pass->IsA("vtkDualDepthPeelingPass"))
     {
-      return true;
+      return static_cast<vtkOpenGLRenderPass*>(pass);
     }
   }
-  return false;
+  return nullptr;
 }
 }
 
@@ -171,11 +178,26 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     vtkErrorMacro("vtkPartialPreIntegrationMapper needs an OpenGL render window");
     return;
   }
-  if (InsideDepthPeeling(volume))
+  // inside VTK's dual depth peeling (translucent geometry and depth peeling
+  // for volumes): this frame draws the parts of the volume the peel's stage asks for
+  vtkOpenGLRenderPass* peelPass = DepthPeelingPass(volume);
+  const int peel = peelPass ? Internals::PeelStage(peelPass, this, volume) : Internals::PEEL_NONE;
+  if (peelPass && peel == Internals::PEEL_NONE)
   {
-    this->AvoidDepthPeelingForVolumes(renderer); // from the next frame on
+    this->AvoidDepthPeelingForVolumes(renderer); // a stage not known: from the next frame on
     return;
   }
+  // without the peels, VTK draws translucent geometry before the volumes: say so once
+  const bool unordered = !peelPass && HasTranslucentGeometry(renderer);
+  if (unordered && !this->WarnedTranslucentGeometry)
+  {
+    vtkWarningMacro("Translucent geometry is composited in depth order with this volume only "
+                    "with the renderer's depth peeling for volumes (UseDepthPeeling and "
+                    "UseDepthPeelingForVolumes; in ParaView the view's Depth Peeling and Depth "
+                    "Peeling for Volumes): without it the volume is drawn over the translucent "
+                    "geometry");
+  }
+  this->WarnedTranslucentGeometry = unordered;
   I.UseWindow(win);
   vtkOpenGLClearErrorMacro();
   Internals::Profile profile(this);
@@ -216,6 +238,9 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   I.Context = win;
   I.Upload(this, geometryChanged, scalarsChanged, tfChanged, scalars);
   Internals::Frame frame;
+  frame.Peel = peel;
+  frame.PeelPass = peelPass;
+  frame.Volume = volume;
   I.UpdatePsiTable(this, win, frame);
   profile.Phase(PROFILE_PREPARE, true);
 
@@ -229,7 +254,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
   I.UpdateLights(this, renderer, frame);
   profile.Phase(PROFILE_PIECES, true);
 
-  frame.Opaque = I.HasOpaqueGeometry(this, renderer);
+  frame.Opaque = !frame.Peel && I.HasOpaqueGeometry(this, renderer); // a peel's ranges stop at it
   if (!I.ReadyProgram(this, win, frame))
   {
     return;

@@ -223,17 +223,18 @@ public:
   bool IsSupported(vtkRenderWindow* window) override;
 
   /**
-   * VTK's depth peeling for volumes (vtkRenderer::UseDepthPeelingForVolumes,
-   * on in ParaView's views) draws the volumes inside its peels of translucent
-   * geometry, with draw buffers, culling and shader replacements that only
-   * vtkGPUVolumeRayCastMapper takes part in: this mapper (like VTK's
-   * projected tetrahedra) would draw a broken volume with OpenGL errors.
-   * Where the renderer would do so (depth peeling for volumes on and visible
-   * translucent geometry other than volumes), turns it off for the renderer
-   * with one warning: the volume is then drawn after the translucent
-   * geometry, over it. Returns whether it turned it off. Render() calls it
-   * when it finds itself inside a peel (that frame draws no volume); the
-   * ParaView representation before each render, so no frame lacks it.
+   * Translucent geometry (other actors with opacity below 1) is composited in
+   * depth order with the volume, per pixel, by VTK's dual depth peeling with
+   * depth peeling for volumes on (vtkRenderer::UseDepthPeeling and
+   * UseDepthPeelingForVolumes; ParaView's views have both on): VTK then
+   * draws the volume inside its peels, and each time the mapper integrates
+   * the parts of its segments in front of and behind the peel's layers
+   * (the depth ranges the pass gives the GPU ray caster), so the layers cut
+   * the segments. Without it VTK draws the volume over the translucent
+   * geometry, and the mapper warns once. Should the pass be in a stage the
+   * mapper does not know (another VTK), this turns depth peeling for volumes
+   * off for the renderer with one warning and returns true (that frame draws
+   * no volume); Render() calls it.
    */
   bool AvoidDepthPeelingForVolumes(vtkRenderer* renderer);
 
@@ -357,6 +358,7 @@ protected:
   int TransferFunctionSize = 4096;
   double MaximumPiecesPerCell = 2.5;
   int LastImageSize[2] = { 0, 0 };
+  bool WarnedTranslucentGeometry = false; // translucent geometry drawn unordered, warned
   vtkIdType GPUMemoryBytes = 0;
   vtkIdType NumberOfCellsRendered = 0;
   vtkIdType NumberOfPiecesRendered = 0;

@@ -11,6 +11,7 @@
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
@@ -25,6 +26,7 @@
 #include "vtk_glew.h"
 
 #include "ppiCompositeFS.h"
+#include "ppiPeelCompositeFS.h"
 #include "ppiTetraFS.h"
 #include "ppiTetraGS.h"
 #include "ppiTetraVS.h"
@@ -195,6 +197,42 @@ bool vtkPartialPreIntegrationMapper::Internals::HasOpaqueGeometry(
 
 // The shader program for this frame's features. Every constant the shaders
 // share with C++ is written here, from its one C++ source.
+namespace
+{
+// the shaders' name of a stage (Internals::PeelStages: 1, 2, 3)
+const char* PeelDefine(int stage)
+{
+  return stage == 1 ? "#define PPI_PEEL_INIT\n"
+    : stage == 2    ? "#define PPI_PEEL_PEELING\n"
+    : stage == 3    ? "#define PPI_PEEL_BLENDING\n"
+                    : "";
+}
+}
+
+// vtkDualDepthPeelingPass keeps its stage to itself; what it would put in a
+// volume's shader for it (VTK 9.2's ray-caster code, the names of the
+// textures it binds for that stage) tells which.
+int vtkPartialPreIntegrationMapper::Internals::PeelStage(
+  vtkOpenGLRenderPass* pass, Mapper* self, vtkVolume* volume)
+{
+  std::string vs, gs, fs = "//VTK::DepthPeeling::Dec\n//VTK::CallWorker::Impl\n";
+  if (!pass->PreReplaceShaderValues(vs, gs, fs, self, volume))
+  {
+    return PEEL_NONE;
+  }
+  const bool inner = fs.find("innerDepthTex") != std::string::npos;
+  const bool outer = fs.find("outerDepthTex") != std::string::npos;
+  if (fs.find("lastFrontColorTex") != std::string::npos && inner && outer)
+  {
+    return PEEL_PEELING;
+  }
+  if (fs.find("depthRangeTex") != std::string::npos)
+  {
+    return PEEL_BLENDING;
+  }
+  return inner && outer ? PEEL_INIT : PEEL_NONE;
+}
+
 bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
   Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame)
 {
@@ -231,6 +269,10 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
   if (frame.Opaque)
   {
     defines << "#define PPI_OPAQUE_DEPTH\n";
+  }
+  if (frame.Peel)
+  {
+    defines << "#define PPI_PEEL\n" << PeelDefine(frame.Peel);
   }
   if (frame.Surfaces)
   {
@@ -321,24 +363,38 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
   {
     this->CopyOpaqueDepth(win, frame);
   }
-  this->Framebuffer->SetContext(win);
+  // inside a peel, two images: the parts behind the peel's layers and in front
+  vtkOpenGLFramebufferObject* fbo = frame.Peel ? this->PeelFramebuffer.Get() : this->Framebuffer.Get();
+  int* fboSize = frame.Peel ? this->PeelFramebufferSize : this->FramebufferSize;
+  fbo->SetContext(win);
   ostate->PushFramebufferBindings();
-  if (this->FramebufferSize[0] != width || this->FramebufferSize[1] != height)
+  if (fboSize[0] != width || fboSize[1] != height)
   {
-    if (this->FramebufferSize[0] == 0)
+    if (fboSize[0] == 0)
     {
-      this->Framebuffer->PopulateFramebuffer(width, height, true, 1, VTK_FLOAT, false, 0, 0);
+      fbo->PopulateFramebuffer(width, height, true, frame.Peel ? 2 : 1, VTK_FLOAT, false, 0, 0);
     }
     else
     {
-      this->Framebuffer->Bind();
-      this->Framebuffer->Resize(width, height);
+      fbo->Bind();
+      fbo->Resize(width, height);
     }
-    this->FramebufferSize[0] = width;
-    this->FramebufferSize[1] = height;
+    fboSize[0] = width;
+    fboSize[1] = height;
   }
-  this->Framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
-  this->Framebuffer->ActivateDrawBuffer(0);
+  fbo->Bind(GL_DRAW_FRAMEBUFFER);
+  if (frame.Peel)
+  {
+    fbo->ActivateDrawBuffers(2);
+    // vtkOpenGLState caches draw buffers per binding, not per framebuffer: it
+    // skips the call when the peel's framebuffer had the same two active
+    const GLenum buffers[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+    glDrawBuffers(2, buffers);
+  }
+  else
+  {
+    fbo->ActivateDrawBuffer(0);
+  }
   {
     vtkOpenGLState::ScopedglViewport sViewport(ostate);
     vtkOpenGLState::ScopedglScissor sScissor(ostate);
@@ -357,6 +413,11 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     ostate->vtkglDepthMask(GL_FALSE);
     ostate->vtkglEnable(GL_BLEND);
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    // adding (a peel leaves MAX blending on)
+    GLint equation[2] = { GL_FUNC_ADD, GL_FUNC_ADD };
+    glGetIntegerv(GL_BLEND_EQUATION_RGB, &equation[0]);
+    glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &equation[1]);
+    ostate->vtkglBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
 
     vtkShaderProgram* prog = this->Program;
     float m[16];
@@ -393,6 +454,13 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     {
       this->DepthTexture->Activate();
       prog->SetUniformi("opaqueDepthTexture", this->DepthTexture->GetTextureUnit());
+    }
+    if (frame.Peel)
+    {
+      frame.PeelPass->SetShaderParameters(prog, self, frame.Volume, nullptr); // its textures
+    }
+    if (frame.Opaque || frame.Peel)
+    {
       const float scale[2] = { 2.0f / width, 2.0f / height };
       prog->SetUniform2f("viewportScale", scale);
       const float depthScale[2] = { static_cast<float>(frame.ViewSize[0]) / width,
@@ -480,6 +548,8 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     {
       this->DepthTexture->Deactivate();
     }
+    ostate->vtkglBlendEquationSeparate(
+      static_cast<unsigned int>(equation[0]), static_cast<unsigned int>(equation[1]));
   }
   ostate->PopFramebufferBindings();
 }
@@ -488,6 +558,11 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
 void vtkPartialPreIntegrationMapper::Internals::CompositeImage(
   vtkOpenGLRenderWindow* win, const Frame& frame)
 {
+  if (frame.Peel)
+  {
+    this->CompositePeel(win, frame);
+    return;
+  }
   if (!this->Composite)
   {
     this->Composite.reset(new vtkOpenGLQuadHelper(win, nullptr, ppiCompositeFS, ""));
@@ -520,12 +595,56 @@ void vtkPartialPreIntegrationMapper::Internals::CompositeImage(
   color->Deactivate();
 }
 
+// Inside a peel: the two images into the pass's targets, in its blending
+// (ppiPeelCompositeFS), one program per stage.
+void vtkPartialPreIntegrationMapper::Internals::CompositePeel(
+  vtkOpenGLRenderWindow* win, const Frame& frame)
+{
+  std::unique_ptr<vtkOpenGLQuadHelper>& helper = this->PeelComposite[frame.Peel];
+  if (!helper)
+  {
+    std::string fs = ppiPeelCompositeFS;
+    vtkShaderProgram::Substitute(fs, "//PPI::Defines", PeelDefine(frame.Peel));
+    helper.reset(new vtkOpenGLQuadHelper(win, nullptr, fs.c_str(), ""));
+  }
+  else
+  {
+    win->GetShaderCache()->ReadyShaderProgram(helper->Program);
+  }
+  if (!helper->Program)
+  {
+    return;
+  }
+  vtkOpenGLState* ostate = win->GetState();
+  vtkOpenGLState::ScopedglEnableDisable sDepthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthMask sDepthMask(ostate);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  const int filter =
+    frame.SampleDistance > 1.0 ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  vtkTextureObject* images[2] = { this->PeelFramebuffer->GetColorAttachmentAsTextureObject(0),
+    this->PeelFramebuffer->GetColorAttachmentAsTextureObject(1) };
+  const char* names[2] = { "volumeBack", "volumeFront" };
+  for (int k = 0; k < 2; ++k)
+  {
+    images[k]->SetMinificationFilter(filter);
+    images[k]->SetMagnificationFilter(filter);
+    images[k]->Activate();
+    helper->Program->SetUniformi(names[k], images[k]->GetTextureUnit());
+  }
+  frame.PeelPass->SetShaderParameters(helper->Program, nullptr, frame.Volume, nullptr);
+  helper->Render();
+  images[0]->Deactivate();
+  images[1]->Deactivate();
+}
+
 // The read-outs of the last render.
 void vtkPartialPreIntegrationMapper::Internals::RecordFrame(Mapper* self, const Frame& frame)
 {
   const int width = frame.ImageSize[0], height = frame.ImageSize[1];
-  self->LastImageSize[0] = width;
-  self->LastImageSize[1] = height;
+  // inside a peel the image is in parts (GetLastImage has none)
+  self->LastImageSize[0] = frame.Peel ? 0 : width;
+  self->LastImageSize[1] = frame.Peel ? 0 : height;
   self->NumberOfCellsRendered = static_cast<vtkIdType>(this->Tets.size() / 4);
   self->NumberOfPiecesRendered = static_cast<vtkIdType>(this->Pieces.size() / 2);
   self->GPUMemoryBytes = static_cast<vtkIdType>(this->PointTB.Bytes + this->TetTB.Bytes +
@@ -557,8 +676,14 @@ void vtkPartialPreIntegrationMapper::Internals::Release(vtkWindow* win)
   this->DepthTexture->ReleaseGraphicsResources(win);
   this->DepthSize[0] = this->DepthSize[1] = 0;
   this->Framebuffer->ReleaseGraphicsResources(win);
+  this->PeelFramebuffer->ReleaseGraphicsResources(win);
+  this->PeelFramebufferSize[0] = this->PeelFramebufferSize[1] = 0;
   this->VAO->ReleaseGraphicsResources();
   this->Composite.reset();
+  for (std::unique_ptr<vtkOpenGLQuadHelper>& helper : this->PeelComposite)
+  {
+    helper.reset();
+  }
   this->Program = nullptr;
   this->ProgramKey.clear();
   this->FramebufferSize[0] = this->FramebufferSize[1] = 0;

@@ -31,6 +31,7 @@
 #include <vector>
 
 class vtkDataArray;
+class vtkOpenGLRenderPass;
 class vtkRenderer;
 class vtkShaderProgram;
 class vtkUnstructuredGrid;
@@ -76,7 +77,23 @@ public:
     int LightCount = 0;
     float LightDirections[3 * MaxLights]; // view coordinates, unit
     float LightColours[3 * MaxLights];
+    // inside VTK's dual depth peeling (translucent geometry with depth
+    // peeling for volumes): the pass's stage (PeelStage), 0 outside
+    int Peel = 0;
+    vtkOpenGLRenderPass* PeelPass = nullptr;
+    vtkVolume* Volume = nullptr;
   };
+
+  /// vtkDualDepthPeelingPass's stages a volume is drawn in (the shader's PPI_PEEL_*).
+  enum PeelStages
+  {
+    PEEL_NONE = 0,
+    PEEL_INIT = 1,     ///< the volume in front of and behind all translucent layers
+    PEEL_PEELING = 2,  ///< the volume between this peel's layers and the last's
+    PEEL_BLENDING = 3, ///< the volume between the layers left, alpha-blended
+  };
+  /// The stage pass is drawing volumes in (its volume shader replacements tell it), or PEEL_NONE.
+  static int PeelStage(vtkOpenGLRenderPass* pass, Mapper* self, vtkVolume* volume);
 
   /// Wall time of each phase (Mapper::ProfilePhases), waiting for the GPU when asked.
   class Profile
@@ -111,6 +128,7 @@ public:
   void CopyOpaqueDepth(vtkOpenGLRenderWindow* win, const Frame& frame);
   void DrawCells(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame, Profile& profile);
   void CompositeImage(vtkOpenGLRenderWindow* win, const Frame& frame);
+  void CompositePeel(vtkOpenGLRenderWindow* win, const Frame& frame);
   void RecordFrame(Mapper* self, const Frame& frame);
 
   void Release(vtkWindow* win);
@@ -192,6 +210,10 @@ public:
   bool WarnedMultisample = false;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   int FramebufferSize[2] = { 0, 0 };
+  // inside a peel: the segments' parts behind (0) and in front of (1) the peel's layers
+  vtkNew<vtkOpenGLFramebufferObject> PeelFramebuffer;
+  int PeelFramebufferSize[2] = { 0, 0 };
+  std::unique_ptr<vtkOpenGLQuadHelper> PeelComposite[4]; // per stage (PeelStages)
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   vtkShaderProgram* Program = nullptr;
   std::string ProgramKey;

@@ -44,9 +44,23 @@ void vtkPartialPreIntegrationReference::SetOpaqueDepth(vtkFloatArray* depth)
   vtkSetObjectBodyMacro(OpaqueDepth, vtkFloatArray, depth);
 }
 
+void vtkPartialPreIntegrationReference::AddTranslucentPlane(
+  double a, double b, double c, double d, double r, double g, double bl, double opacity)
+{
+  this->TranslucentPlanes.insert(this->TranslucentPlanes.end(), { a, b, c, d, r, g, bl, opacity });
+  this->Modified();
+}
+
+void vtkPartialPreIntegrationReference::RemoveAllTranslucentPlanes()
+{
+  this->TranslucentPlanes.clear();
+  this->Modified();
+}
+
 void vtkPartialPreIntegrationReference::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "TranslucentPlanes: " << this->GetNumberOfTranslucentPlanes() << "\n";
   os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(active scalars)") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "OpaqueDepth: " << (this->OpaqueDepth ? "set" : "none") << "\n";
@@ -231,6 +245,16 @@ bool vtkPartialPreIntegrationReference::Render(vtkUnstructuredGrid* input,
   }
   view.Width = width;
   view.Height = height;
+  std::vector<ppi::Layer> layers(this->TranslucentPlanes.size() / 8);
+  for (size_t l = 0; l < layers.size(); ++l)
+  {
+    const double* p = this->TranslucentPlanes.data() + 8 * l;
+    std::copy(p, p + 4, layers[l].Plane);
+    std::copy(p + 4, p + 7, layers[l].Colour);
+    layers[l].Opacity = std::min(1.0, std::max(0.0, p[7]));
+  }
+  view.Layers = layers.data();
+  view.NumberOfLayers = static_cast<int>(layers.size());
   if (this->OpaqueDepth)
   {
     if (this->OpaqueDepth->GetNumberOfValues() != static_cast<vtkIdType>(width) * height)

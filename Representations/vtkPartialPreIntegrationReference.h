@@ -17,6 +17,8 @@
 #include "vtkObject.h"
 #include "vtkPartialPreIntegrationModule.h" // for export macro
 
+#include <vector> // TranslucentPlanes
+
 class vtkCamera;
 class vtkFloatArray;
 class vtkLightCollection;
@@ -83,6 +85,23 @@ public:
   vtkFloatArray* GetOpaqueDepth() { return this->OpaqueDepth; }
   ///@}
 
+  ///@{
+  /**
+   * Translucent planes a x + b y + c z + d = 0 (world coordinates) of colour
+   * (r, g, b) and the given opacity, as an unlit translucent actor draws
+   * them: composited where each ray through the volume crosses them, in depth
+   * order with the volume's segments (cut there). Pixels no cell covers are
+   * left empty.
+   */
+  void AddTranslucentPlane(
+    double a, double b, double c, double d, double r, double g, double bl, double opacity);
+  void RemoveAllTranslucentPlanes();
+  int GetNumberOfTranslucentPlanes() const
+  {
+    return static_cast<int>(this->TranslucentPlanes.size() / 8);
+  }
+  ///@}
+
   /**
    * Renders premultiplied RGBA (width*height tuples, row 0 at the bottom,
    * transparent black background) into rgba. Returns false with an error for
@@ -103,6 +122,7 @@ protected:
   double IsosurfaceOpacity = 0.5;
   int BlendMode = 0;
   vtkLightCollection* Lights = nullptr;
+  std::vector<double> TranslucentPlanes; // 8 per plane: a, b, c, d, r, g, b, opacity
 
 private:
   vtkPartialPreIntegrationReference(const vtkPartialPreIntegrationReference&) = delete;

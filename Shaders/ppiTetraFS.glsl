@@ -19,6 +19,11 @@
 //   PPI_CONSTANT_TAU   attenuation is the same everywhere: Psi(a,a) closed form
 //   PPI_CELL_SCALARS   one scalar per cell: constant colour and attenuation
 //   PPI_OPAQUE_DEPTH   stop segments at the opaque geometry's depth
+//   PPI_PEEL           inside VTK's dual depth peeling (PPI_PEEL_INIT, _PEELING
+//                      or _BLENDING: the pass's stage): the segment's parts
+//                      in the two depth ranges the pass gives this pixel,
+//                      behind (gl_FragData[0]) and in front of (gl_FragData[1])
+//                      the translucent layers of this peel
 //   PPI_ISOSURFACES    (with PPI_SPLIT) iso values are nodes too: a piece whose
 //                      lower bound is one composites that surface's layer
 //                      (its colour lit or not by the geometry shader,
@@ -69,11 +74,28 @@ uniform float psiSeries[PPI_PSI_SERIES_SIZE];
 uniform samplerBuffer nodePositions;        // sorted scalar values of the nodes
 uniform samplerBuffer nodeValues;           // rgb, tau at each node
 uniform int nodeCount;
+#if defined(PPI_OPAQUE_DEPTH) || defined(PPI_PEEL)
+uniform vec2 viewportScale;                 // 2 / this image's size
+uniform vec2 depthScale;                    // the depth textures' size / this image's
+uniform mat4 DCVCMatrix;                    // clip to view (inverse projection)
+#endif
 #ifdef PPI_OPAQUE_DEPTH
 uniform sampler2D opaqueDepthTexture;       // window depth of opaque geometry, this viewport
-uniform vec2 viewportScale;                 // 2 / this image's size
-uniform vec2 depthScale;                    // the depth texture's size / this image's
-uniform mat4 DCVCMatrix;                    // clip to view (inverse projection)
+#endif
+#ifdef PPI_PEEL
+// vtkDualDepthPeelingPass's textures (its names; it binds them): depths
+// (-near, far) of the layers peeled so far and of this peel, the opaque depth
+uniform sampler2D outerDepthTex;
+uniform sampler2D innerDepthTex;
+uniform sampler2D opaqueDepthTex;
+uniform sampler2D depthRangeTex;
+#endif
+// along this fragment's ray: its direction and the rates of the barycentrics
+// and of the scalar and near-plane distance (set by main)
+vec3 d;
+vec2 dScalarNear;
+#ifdef PPI_ISOSURFACES
+float tSurface = 0.0; // sigma where s = x_{j-1}: where the ray meets this piece's surface
 #endif
 
 float nodePosition(int i)
@@ -240,19 +262,31 @@ vec4 integrate(vec4 front, vec4 back, float D)
 #endif
 }
 
+#if defined(PPI_OPAQUE_DEPTH) || defined(PPI_PEEL)
+// sigma where this pixel's ray reaches window depth z (the ray runs away from the eye: d.z < 0)
+float sigmaAtDepth(float z)
+{
+  vec4 ndc = vec4(gl_FragCoord.xy * viewportScale - 1.0, 2.0 * z - 1.0, 1.0);
+  vec4 view = DCVCMatrix * ndc;
+  return (view.z / view.w - positionVC.z) / d.z;
+}
+#endif
+
+vec4 shade(float tIn, float tOut);
+
 void main()
 {
 #ifdef PPI_PERSPECTIVE
-  vec3 d = positionVC - eyeVC;
+  d = positionVC - eyeVC;
   vec4 dBary = faceBary - cellBary;
-  vec2 dScalarNear = faceScalarNear - cellScalarNear;
+  dScalarNear = faceScalarNear - cellScalarNear;
   // the eye exactly in a face plane (beta = 0 there): the ray runs in that
   // plane or leaves it at the eye, behind the near plane: the plane says nothing
   bvec4 usable = notEqual(cellBary, vec4(0.0));
 #else
-  vec3 d = eyeVC;
+  d = eyeVC;
   vec4 dBary = cellBary;
-  vec2 dScalarNear = cellScalarNear;
+  dScalarNear = cellScalarNear;
   bvec4 usable = bvec4(true);
 #endif
   // the cell is where all beta_k(sigma) >= 0, the view where the near plane's is
@@ -274,9 +308,6 @@ void main()
   float tNear = -faceScalarNear.y / (dScalarNear.y != 0.0 ? dScalarNear.y : 1.0);
   tIn = dScalarNear.y > 0.0 ? max(tIn, tNear) : tIn;
   tOut = dScalarNear.y < 0.0 ? min(tOut, tNear) : tOut;
-#ifdef PPI_ISOSURFACES
-  float tSurface = 0.0; // sigma where s = x_{j-1}: where the ray meets this piece's surface
-#endif
 #ifdef PPI_SPLIT
   {
     // a piece of a cell that nodes cut: the part of the segment where the
@@ -300,21 +331,81 @@ void main()
 #endif
 #ifdef PPI_OPAQUE_DEPTH
   {
-    // the opaque surface seen through this pixel, in view coordinates
+    // the opaque surface seen through this pixel: the ray stops at its depth
     float depth = texelFetch(opaqueDepthTexture, ivec2(gl_FragCoord.xy * depthScale), 0).r;
-    if (depth < 1.0)
+    if (depth < 1.0 && d.z < 0.0)
     {
-      vec4 ndc = vec4(gl_FragCoord.xy * viewportScale - 1.0, 2.0 * depth - 1.0, 1.0);
-      vec4 view = DCVCMatrix * ndc;
-      // the surface point lies on this pixel's ray: stop where the ray reaches its view depth
-      float z = view.z / view.w;
-      if (d.z < 0.0)
-      {
-        tOut = min(tOut, (z - positionVC.z) / d.z);
-      }
+      tOut = min(tOut, sigmaAtDepth(depth));
     }
   }
 #endif
+#ifdef PPI_PEEL
+  {
+    // the pass's depth ranges for this pixel (as it computes them for VTK's
+    // ray caster, vtkDualDepthPeelingPass::PreReplaceVolumetricShaderValues):
+    // front (x, y) and back (z, w), empty where x >= y
+    ivec2 pixel = ivec2(gl_FragCoord.xy * depthScale);
+    vec4 range = vec4(1.0, 0.0, 1.0, 0.0);
+#if defined(PPI_PEEL_INIT)
+    vec2 inner = texelFetch(innerDepthTex, pixel, 0).xy;
+    vec2 outer = texelFetch(outerDepthTex, pixel, 0).xy;
+    bool opaque = outer.y >= 0.0;
+    if (inner.x == -1.0)
+    {
+      range.zw = vec2(0.0, opaque ? inner.y : 1.0); // no translucent layer here
+    }
+    else
+    {
+      range = vec4(0.0, -inner.x, inner.y, opaque ? outer.y : 1.0);
+    }
+#elif defined(PPI_PEEL_PEELING)
+    vec2 inner = texelFetch(innerDepthTex, pixel, 0).xy;
+    vec2 outer = texelFetch(outerDepthTex, pixel, 0).xy;
+    float opaqueDepth = texelFetch(opaqueDepthTex, pixel, 0).x;
+    if (outer.x == -1.0)
+    {
+      discard; // peeled already
+    }
+    bool onlyBack = -outer.x == inner.y && -inner.x == outer.y;
+    bool noInner = inner.x == -1.0;
+    float frontEnd = noInner ? outer.y : -inner.x;
+    bool behindOpaque = frontEnd >= opaqueDepth;
+    range.xy = onlyBack ? vec2(1.0, 0.0) : vec2(-outer.x, min(frontEnd, opaqueDepth));
+    range.zw = behindOpaque || noInner ? vec2(1.0, 0.0) : vec2(inner.y, outer.y);
+#else
+    vec2 depthRange = texelFetch(depthRangeTex, pixel, 0).xy;
+    if (depthRange.x == -1.0)
+    {
+      discard; // peeled already
+    }
+    range.zw = vec2(-depthRange.x, depthRange.y);
+#endif
+    // as ray parameters: a range ending at the far plane leaves the segment's end
+    float f0 = range.x < range.y ? max(tIn, sigmaAtDepth(range.x)) : 0.0;
+    float f1 = range.x < range.y ? (range.y < 1.0 ? min(tOut, sigmaAtDepth(range.y)) : tOut) : 0.0;
+    float b0 = range.z < range.w ? max(tIn, sigmaAtDepth(range.z)) : 0.0;
+    float b1 = range.z < range.w ? (range.w < 1.0 ? min(tOut, sigmaAtDepth(range.w)) : tOut) : 0.0;
+    if (!(f1 > f0) && !(b1 > b0))
+    {
+      discard;
+    }
+    gl_FragData[0] = b1 > b0 ? shade(b0, b1) : vec4(0.0);
+#ifndef PPI_PEEL_BLENDING
+    gl_FragData[1] = f1 > f0 ? shade(f0, f1) : vec4(0.0);
+#endif
+    return;
+  }
+#endif
+  if (!(tOut > tIn))
+  {
+    discard;
+  }
+  gl_FragData[0] = shade(tIn, tOut);
+}
+
+// The segment from sigma = tIn to tOut, integrated: premultiplied RGBA.
+vec4 shade(float tIn, float tOut)
+{
 #ifdef PPI_ISOSURFACES
   // the ray meets the surface where this piece's lower bound clipped one end
   // of the segment: inside the cell, behind the near plane, in front of the
@@ -324,14 +415,10 @@ void main()
 #ifdef PPI_SURFACES_ONLY
   if (!onSurface)
   {
-    discard;
+    return vec4(0.0);
   }
 #endif
 #endif
-  if (!(tOut > tIn))
-  {
-    discard;
-  }
   float D = (tOut - tIn) * length(d);
   float sF = faceScalarNear.x + tIn * dScalarNear.x;
   float sB = faceScalarNear.x + tOut * dScalarNear.x;
@@ -357,10 +444,10 @@ void main()
 #if defined(PPI_DIRECT_RGBA) && defined(PPI_CELL_SCALARS)
   // dependent components of cell data: the cell's constant colour and attenuation
   float zeta = exp(-max(cellValue.a, 0.0) * D);
-  gl_FragData[0] = vec4(cellValue.rgb * (1.0 - zeta), 1.0 - zeta);
+  return vec4(cellValue.rgb * (1.0 - zeta), 1.0 - zeta);
 #elif defined(PPI_DIRECT_RGBA)
   // colour and attenuation linear along the segment: one step
-  gl_FragData[0] = integrate(faceValue + tIn * dValue, faceValue + tOut * dValue, D);
+  return integrate(faceValue + tIn * dValue, faceValue + tOut * dValue, D);
 #elif defined(PPI_TWO_SCALARS)
   {
     // colour of c (the scalar) through the colour nodes, attenuation of o
@@ -414,11 +501,11 @@ void main()
       oNode += colourNext ? 0 : (oUp ? 1 : -1);
       oLeft -= colourNext ? 0 : 1;
     }
-    gl_FragData[0] = result + (1.0 - result.a) * integrate(value, vec4(cBack, tBack), (1.0 - done) * D);
+    return result + (1.0 - result.a) * integrate(value, vec4(cBack, tBack), (1.0 - done) * D);
   }
 #elif defined(PPI_CELL_SCALARS)
   float zeta = exp(-front.a * D);
-  gl_FragData[0] = vec4(front.rgb * (1.0 - zeta), 1.0 - zeta);
+  return vec4(front.rgb * (1.0 - zeta), 1.0 - zeta);
 #elif defined(PPI_ISOSURFACES)
   {
 #ifdef PPI_SURFACES_ONLY
@@ -429,7 +516,7 @@ void main()
     vec4 layer = (onSurface ? surface.a : 0.0) * vec4(surface.rgb, 1.0);
     // s grows away from the eye (ds > 0): the piece lies behind its lower
     // bound, the surface at its front; otherwise at its back
-    gl_FragData[0] = dScalarNear.x > 0.0 ? layer + (1.0 - layer.a) * volume
+    return dScalarNear.x > 0.0 ? layer + (1.0 - layer.a) * volume
                                          : volume + (1.0 - volume.a) * layer;
   }
 #elif defined(PPI_NODES) && PPI_MODE != PPI_MODE_AVERAGE
@@ -455,9 +542,9 @@ void main()
       value = next;
       done = f;
     }
-    gl_FragData[0] = result + (1.0 - result.a) * integrate(value, back, (1.0 - done) * D);
+    return result + (1.0 - result.a) * integrate(value, back, (1.0 - done) * D);
   }
 #else
-  gl_FragData[0] = integrate(front, back, D);
+  return integrate(front, back, D);
 #endif
 }

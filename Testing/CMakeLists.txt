@@ -20,7 +20,7 @@ foreach (name IN ITEMS
     TestSplitNarrowOpacityPeak TestOpacityOneBothConventions TestConstantAttenuation
     TestCellScalars TestSmoothColourMapKeyNodes TestUploadsOnlyWhatChanged
     TestVisibilityOrderReused TestTimeSeriesOneMapper TestChangesPickedUp
-    TestSeveralVolumesInOneRenderer TestTranslucentSurfaceNotCut TestCameraInside
+    TestSeveralVolumesInOneRenderer TestTranslucentSurfaceNotCut TestTranslucentPlanesInVolume TestCameraInside
     TestInteractiveImageSampleDistance TestImageSampleDistanceSettings
     TestInteractiveOpaqueGeometry TestFacePlaneRays TestScalarOffset TestVectorComponents
     TestManyLayers TestPiecesOrLoop)

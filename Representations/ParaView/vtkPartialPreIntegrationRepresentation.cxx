@@ -194,20 +194,6 @@ void vtkPartialPreIntegrationRepresentation::OnMapperMessage(
 }
 
 //------------------------------------------------------------------------------
-int vtkPartialPreIntegrationRepresentation::ProcessViewRequest(
-  vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo)
-{
-  if (request == vtkPVView::REQUEST_RENDER() && this->GetVisibility())
-  {
-    if (auto* view = vtkPVRenderView::SafeDownCast(inInfo->Get(vtkPVView::VIEW())))
-    {
-      this->Mapper->AvoidDepthPeelingForVolumes(view->GetRenderer());
-    }
-  }
-  return this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
-}
-
-//------------------------------------------------------------------------------
 std::string vtkPartialPreIntegrationRepresentation::SeparateOpacityProblem(vtkDataSet* input)
 {
   const int association = this->OpacityArrayFieldAssociation;

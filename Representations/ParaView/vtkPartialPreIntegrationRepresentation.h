@@ -113,15 +113,6 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   /**
-   * The superclass's; before each render also turns off the view's depth
-   * peeling for volumes where translucent geometry would make VTK draw the
-   * volume inside its peels, which the mapper cannot take part in
-   * (vtkPartialPreIntegrationMapper::AvoidDepthPeelingForVolumes, one message).
-   */
-  int ProcessViewRequest(
-    vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
-
-  /**
    * The superclass's, which with Use Separate Opacity Array appends the
    * coloured value and the opacity array's component as one 2-component
    * array (the mapper's dependent components). An opacity array that is

@@ -150,11 +150,11 @@ def dependent_components():
 
 
 def depth_peeling():
-    """A translucent sphere in the volume with the view's Depth Peeling for
-    Volumes on (ParaView's default): VTK would draw the volume inside its
-    peels, which the mapper cannot take part in (a broken volume, OpenGL
-    errors). It is turned off for the view's renderer with one warning, before
-    the first frame: the screenshots are those with it off, and no error."""
+    """A translucent sphere in the volume. With the view's Depth Peeling for
+    Volumes on (ParaView's default) VTK draws the volume inside its peels and
+    the mapper composites the sphere's layers in depth order with it: no
+    error, no warning. Off, VTK draws the volume over the sphere: one warning
+    naming the setting, no error, and another picture."""
     pictures = {}
     for peeling in (0, 1):
         v, display = scene()
@@ -167,15 +167,16 @@ def depth_peeling():
         pictures[peeling] = S.vtk_to_numpy(image.GetPointData().GetScalars()).astype(int)
         check(not errors, "depth peeling for volumes %s: no error (%s)" % (
             ("on", "off")[peeling == 0], "; ".join(e.strip().splitlines()[-1] for e in errors)))
-        words = ("Depth peeling for volumes", "Depth Peeling for Volumes")
-        check(len(warned) == (1 if peeling else 0) and all(w in "".join(warned) for w in words[:peeling]),
-              "depth peeling for volumes %s: %d warnings naming %s" % (
-                  ("on", "off")[peeling == 0], len(warned), ", ".join(map(repr, words))))
+        words = ("Depth Peeling for Volumes", "Translucent geometry")
+        check(len(warned) == (0 if peeling else 1) and all(w in "".join(warned) for w in words[:1 - peeling]),
+              "depth peeling for volumes %s: %d warnings%s" % (
+                  ("on", "off")[peeling == 0], len(warned),
+                  "" if peeling else " naming " + ", ".join(map(repr, words))))
         simple.Delete(sphere)
         simple.Delete(display)
-    check(np.abs(pictures[1] - pictures[0]).max() == 0 and pictures[0].max() > 50,
-          "the screenshots with depth peeling for volumes on and off are equal (largest difference "
-          "%d; brightest %d)" % (np.abs(pictures[1] - pictures[0]).max(), pictures[0].max()))
+    check(np.abs(pictures[1] - pictures[0]).max() > 20 and pictures[1].max() > 50,
+          "with depth peeling for volumes the sphere is ordered with the volume: another picture "
+          "(largest difference %d; brightest %d)" % (np.abs(pictures[1] - pictures[0]).max(), pictures[1].max()))
 
 
 def no_opengl():
