@@ -5,10 +5,14 @@ peeling: the mapper draws, per peel, the parts of its segments in front of
 and behind the peel's layers), against the exact reference with the same
 planes as layers (vtkPartialPreIntegrationReference::AddTranslucentPlane:
 each segment cut where a plane crosses it). The window's 8-bit RGB over
-every pixel whose 3x3 neighbourhood the volume covers. One plane and two,
-two views each; and the same scene with depth peeling off, where VTK draws
-the volume over the translucent geometry: one warning, and an error far
-above the bound (so the comparison can fail).
+every pixel whose 3x3 neighbourhood the volume covers. One plane, two, and
+one with an opaque sphere inside the volume (the reference stopped at the
+window's depth, the sphere's flat colour behind), two views each; and the
+same scenes with depth peeling off, where VTK draws the volume over the
+translucent geometry: one warning, and an error far above the bound (so the
+comparison can fail). Then more planes than peels (VTK alpha-blends the
+layers left over, as for its ray caster): no OpenGL error, the error
+reported.
 
 Usage: TestTranslucentPlanesInVolume.py [DIRECTORY for the screenshots]"""
 import sys
@@ -20,7 +24,7 @@ import ppi_scenes as S
 from ppi_check import Checks
 
 W = H = 200
-# measured worst 2.25/255 (two planes; rms 0.8/255): the peels pass through
+# measured worst 2.45/255 (the opaque sphere; rms 0.6-0.8/255): the peels pass through
 # VTK's 8-bit colour textures, once per layer
 BOUND = 4 / 255.0
 checks = Checks()
@@ -32,7 +36,24 @@ PLANES = {
     "one plane": [((0.0, 0.0, 1.0, -0.45), (0.1, 0.9, 0.2), 0.5)],
     "two planes": [((0.0, 0.0, 1.0, -0.3), (0.1, 0.9, 0.2), 0.4),
                    ((1.0, 0.2, 0.0, -0.6), (0.9, 0.8, 0.1), 0.6)],
+    "one plane and an opaque sphere": [((0.0, 1.0, 0.0, -0.55), (0.2, 0.3, 0.9), 0.5)],
 }
+SPHERE = (0.8, 0.3, 0.3)  # the opaque sphere's flat colour
+
+
+def sphere_actor():
+    src = vtk.vtkSphereSource()
+    src.SetCenter(0.45, 0.5, 0.5)
+    src.SetRadius(0.22)
+    src.SetThetaResolution(48)
+    src.SetPhiResolution(48)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(src.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*SPHERE)
+    actor.GetProperty().LightingOff()
+    return actor
 
 
 def plane_actor(plane, colour, opacity):
@@ -57,9 +78,10 @@ def plane_actor(plane, colour, opacity):
     return actor
 
 
-def exact(sc, planes):
+def exact(sc, planes, depth=None):
     out = vtk.vtkFloatArray()
     ref = S.vtkPartialPreIntegrationReference()
+    ref.SetOpaqueDepth(depth)
     for plane, colour, opacity in planes:
         ref.AddTranslucentPlane(*plane, *colour, opacity)
     check(ref.GetNumberOfTranslucentPlanes() == len(planes), "reference: %d planes" % len(planes))
@@ -96,6 +118,9 @@ for name, planes in PLANES.items():
             sc.default_view(*view)
             for plane, colour, opacity in planes:
                 sc.renderer.AddActor(plane_actor(plane, colour, opacity))
+            opaque = "opaque" in name
+            if opaque:
+                sc.renderer.AddActor(sphere_actor())
             sc.renderer.SetUseDepthPeeling(peeling)
             sc.renderer.SetUseDepthPeelingForVolumes(peeling)
             sc.renderer.SetMaximumNumberOfPeels(8)
@@ -106,9 +131,19 @@ for name, planes in PLANES.items():
             sc.window.Render()
             mapper.RemoveObserver(tag)
             rgb, _ = sc.rgb()
+            depth = None
+            if opaque:
+                depth = vtk.vtkFloatArray()
+                sc.window.GetZbufferData(0, 0, W - 1, H - 1, depth)
             if len(sys.argv) > 1:
                 S.write_png(rgb, "%s/%s-%d-%s.png" % (sys.argv[1], name.replace(" ", "_"), view[0], peeling))
-            ref = exact(sc, planes)
+            ref = exact(sc, planes, depth)
+            if opaque:
+                # the sphere's colour behind what the volume and the planes let through
+                from vtk.util.numpy_support import vtk_to_numpy
+                hit = vtk_to_numpy(depth).reshape(H, W) < 1.0
+                check(hit.sum() > 0.02 * W * H, "%s: the sphere covers %d px" % (name, hit.sum()))
+                ref[..., :3] += (1.0 - ref[..., 3:]) * np.where(hit[..., None], SPHERE, 0.0)
             inner = interior(ref[..., 3])
             err = np.abs(rgb.astype(np.float64) / 255.0 - ref[..., :3]).max(axis=2)[inner]
             worst = float(err.max(initial=0))
@@ -121,4 +156,33 @@ for name, planes in PLANES.items():
                 check(worst > 5 * BOUND and len(messages) == 1,
                       "%s (VTK draws the volume over the planes): max %.1f/255, %d warning: %s" % (
                           label, 255 * worst, len(messages), messages[0][:90] if messages else ""))
+# more planes than peels: the pass alpha-blends the layers left over
+planes = [((0.0, 0.0, 1.0, -z), (0.2 + 0.6 * z, 0.5, 0.9 - 0.6 * z), 0.25) for z in np.linspace(0.1, 0.9, 9)]
+sc = S.Scene(grid, prop, S.vtkPartialPreIntegrationMapper(), size=(W, H))
+sc.default_view(30, 20, 1.0)
+for plane, colour, opacity in planes:
+    sc.renderer.AddActor(plane_actor(plane, colour, opacity))
+sc.renderer.SetUseDepthPeeling(1)
+sc.renderer.SetUseDepthPeelingForVolumes(1)
+sc.renderer.SetMaximumNumberOfPeels(2)
+sc.renderer.SetOcclusionRatio(0.0)
+errors = []
+
+
+@vtk.calldata_type(vtk.VTK_STRING)
+def on_error(obj, event, calldata):
+    errors.append(calldata)
+
+
+out = vtk.vtkOutputWindow.GetInstance()
+tag = out.AddObserver(vtk.vtkCommand.ErrorEvent, on_error)
+sc.window.Render()
+out.RemoveObserver(tag)
+rgb, _ = sc.rgb()
+ref = exact(sc, planes)
+inner = interior(ref[..., 3])
+err = np.abs(rgb.astype(np.float64) / 255.0 - ref[..., :3]).max(axis=2)[inner]
+check(not errors and rgb.max() > 50,
+      "9 planes, 2 peels (the rest alpha-blended by VTK): no error, max %.1f/255, rms %.1f/255 "
+      "(not ordered beyond the peels)" % (255 * err.max(), 255 * np.sqrt((err ** 2).mean())))
 sys.exit(checks.finish())
