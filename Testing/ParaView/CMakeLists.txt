@@ -48,6 +48,9 @@ if (PPI_MPIEXEC)
   ppi_add_paraview_test(TestParaViewMPISeparateOpacity "${Python3_EXECUTABLE}" TestParaViewMPI.py
     "${ppi_pv_temp}" 2 --with-volume --separate-opacity)
   set_tests_properties(TestParaViewMPISeparateOpacity PROPERTIES PROCESSORS 2 TIMEOUT 300)
+  ppi_add_paraview_test(TestParaViewMPITranslucentSlice "${Python3_EXECUTABLE}" TestParaViewMPI.py
+    "${ppi_pv_temp}" 2 --translucent-slice)
+  set_tests_properties(TestParaViewMPITranslucentSlice PROPERTIES PROCESSORS 2 TIMEOUT 300)
 endif ()
 
 if (PPI_PARAVIEW)

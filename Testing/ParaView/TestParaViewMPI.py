@@ -8,6 +8,10 @@ With --separate-opacity the scene has Use Separate Opacity Array on (colour by
 RTData, opacity from a second point array: ppi_paraview.wavelet_scene), and
 every rank's volume property must have dependent components.
 
+With --translucent-slice the scene also has a translucent Slice through the
+mesh, which the view's depth peeling for volumes orders with the volume on
+every rank before IceT composites them (ppi_render_scene.py).
+
 Every rank must draw part of the mesh (the cells add up to the whole), and the
 parallel image must match the serial one within the tolerance below. ParaView
 composites the ranks' images (IceT, ordered back to front because the
@@ -15,6 +19,7 @@ representation asks the view for ordered compositing) in 8 bits per channel,
 so each compositing step may round by one level; an image composited in the
 wrong order, or missing a rank, is off by tens of levels.
 Usage: /usr/bin/python3 TestParaViewMPI.py TEMPDIR [RANKS] [--with-volume] [--separate-opacity]
+       [--translucent-slice]
 (environment: see CMakeLists.txt)"""
 import os
 import re
@@ -60,11 +65,13 @@ positional = [a for a in sys.argv[2:] if not a.startswith("--")]
 ranks = int(positional[0]) if positional else 2
 with_volume = "--with-volume" in sys.argv
 separate = "--separate-opacity" in sys.argv
-scene = ["--separate-opacity"] if separate else []
+translucent = "--translucent-slice" in sys.argv
+scene = (["--separate-opacity"] if separate else []) + (["--translucent-slice"] if translucent else [])
 
 
 def render(representation, n_ranks):
-    tag = representation.replace(" ", "") + ("-SeparateOpacity" if separate else "")
+    tag = representation.replace(" ", "") + ("-SeparateOpacity" if separate else "") + \
+        ("-TranslucentSlice" if translucent else "")
     serial_png = os.path.join(temp, "TestParaViewMPI-%s-serial.png" % tag)
     mpi_png = os.path.join(temp, "TestParaViewMPI-%s-%dranks.png" % (tag, n_ranks))
     args = [script] + scene + [env["PPI_PLUGIN"], None, "21", representation]

@@ -6,18 +6,21 @@ the stock representation) and whether its volume property has dependent
 components (-1 where the representation is on a server). With HOST:PORT it
 connects to that pvserver first and loads the plugin on both sides; the
 server renders (RemoteRenderThreshold 0). --separate-opacity: the scene with
-Use Separate Opacity Array (ppi_paraview.wavelet_scene).
-Usage: ppi_render_scene.py [--separate-opacity] PLUGIN.so OUT.png [N [REPRESENTATION [HOST:PORT]]]"""
+Use Separate Opacity Array (ppi_paraview.wavelet_scene). --translucent-slice:
+also a Slice of the mesh (normal (1, 1, 0), coloured by RTData, opacity 0.5),
+which the view's depth peeling for volumes orders with the volume.
+Usage: ppi_render_scene.py [--separate-opacity] [--translucent-slice] PLUGIN.so OUT.png [N [REPRESENTATION [HOST:PORT]]]"""
 import os
 import sys
 
-from paraview import servermanager
+from paraview import servermanager, simple
 from paraview.simple import Connect, LoadPlugin
 
 import ppi_paraview as P
 
 separate_opacity = "--separate-opacity" in sys.argv
-args = [a for a in sys.argv[1:] if a != "--separate-opacity"]
+translucent_slice = "--translucent-slice" in sys.argv
+args = [a for a in sys.argv[1:] if not a.startswith("--")]
 plugin, out = args[0:2]
 n = int(args[2]) if len(args) > 2 else 21
 representation = args[3] if len(args) > 3 else P.REPRESENTATION
@@ -32,6 +35,13 @@ else:
 messages = P.Messages()
 v, source, display = P.wavelet_scene(n, representation=representation,
                                      separate_opacity=separate_opacity)
+if translucent_slice:
+    cut = simple.Slice(Input=source)
+    cut.SliceType.Normal = [1, 1, 0]
+    shown = simple.Show(cut, v)
+    simple.ColorBy(shown, ("POINTS", "RTData"))
+    shown.Opacity = 0.5
+    P.set_camera(v)
 if server:
     v.RemoteRenderThreshold = 0
     if os.environ.get("PPI_COMPRESSOR"):  # e.g. "NULL": images delivered uncompressed
