@@ -187,6 +187,17 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     this->AvoidDepthPeelingForVolumes(renderer); // a stage not known: from the next frame on
     return;
   }
+  // the layers the peels did not reach: VTK alpha-blends them, unordered
+  if (peel == Internals::PEEL_BLENDING && !this->WarnedPeelBlending)
+  {
+    vtkWarningMacro("Some pixels have more translucent layers than the renderer's "
+                    "MaximumNumberOfPeels ("
+      << renderer->GetMaximumNumberOfPeels()
+      << "; or fewer pixels were left than its OcclusionRatio): VTK alpha-blends the layers "
+         "beyond, not in depth order with the volume; raise MaximumNumberOfPeels (in ParaView "
+         "the view's Maximum Number Of Peels)");
+    this->WarnedPeelBlending = true;
+  }
   // without the peels, VTK draws translucent geometry before the volumes: say so once
   const bool unordered = !peelPass && HasTranslucentGeometry(renderer);
   if (unordered && !this->WarnedTranslucentGeometry)

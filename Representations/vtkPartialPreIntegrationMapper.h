@@ -359,6 +359,7 @@ protected:
   double MaximumPiecesPerCell = 2.5;
   int LastImageSize[2] = { 0, 0 };
   bool WarnedTranslucentGeometry = false; // translucent geometry drawn unordered, warned
+  bool WarnedPeelBlending = false;        // layers beyond the peels alpha-blended, warned
   vtkIdType GPUMemoryBytes = 0;
   vtkIdType NumberOfCellsRendered = 0;
   vtkIdType NumberOfPiecesRendered = 0;

@@ -11,8 +11,8 @@ window's depth, the sphere's flat colour behind), two views each; and the
 same scenes with depth peeling off, where VTK draws the volume over the
 translucent geometry: one warning, and an error far above the bound (so the
 comparison can fail). Then more planes than peels (VTK alpha-blends the
-layers left over, as for its ray caster): no OpenGL error, the error
-reported.
+layers left over, as for its ray caster): no OpenGL error, one warning
+naming MaximumNumberOfPeels, the error reported.
 
 Usage: TestTranslucentPlanesInVolume.py [DIRECTORY for the screenshots]"""
 import sys
@@ -158,7 +158,8 @@ for name, planes in PLANES.items():
                           label, 255 * worst, len(messages), messages[0][:90] if messages else ""))
 # more planes than peels: the pass alpha-blends the layers left over
 planes = [((0.0, 0.0, 1.0, -z), (0.2 + 0.6 * z, 0.5, 0.9 - 0.6 * z), 0.25) for z in np.linspace(0.1, 0.9, 9)]
-sc = S.Scene(grid, prop, S.vtkPartialPreIntegrationMapper(), size=(W, H))
+mapper = S.vtkPartialPreIntegrationMapper()
+sc = S.Scene(grid, prop, mapper, size=(W, H))
 sc.default_view(30, 20, 1.0)
 for plane, colour, opacity in planes:
     sc.renderer.AddActor(plane_actor(plane, colour, opacity))
@@ -176,13 +177,18 @@ def on_error(obj, event, calldata):
 
 out = vtk.vtkOutputWindow.GetInstance()
 tag = out.AddObserver(vtk.vtkCommand.ErrorEvent, on_error)
+messages.clear()
+warned = mapper.AddObserver(vtk.vtkCommand.WarningEvent, on_warning)
 sc.window.Render()
+sc.window.Render()
+mapper.RemoveObserver(warned)
 out.RemoveObserver(tag)
 rgb, _ = sc.rgb()
 ref = exact(sc, planes)
 inner = interior(ref[..., 3])
 err = np.abs(rgb.astype(np.float64) / 255.0 - ref[..., :3]).max(axis=2)[inner]
-check(not errors and rgb.max() > 50,
-      "9 planes, 2 peels (the rest alpha-blended by VTK): no error, max %.1f/255, rms %.1f/255 "
-      "(not ordered beyond the peels)" % (255 * err.max(), 255 * np.sqrt((err ** 2).mean())))
+check(not errors and rgb.max() > 50 and len(messages) == 1 and "MaximumNumberOfPeels" in messages[0],
+      "9 planes, 2 peels (the rest alpha-blended by VTK): no error, one warning naming "
+      "MaximumNumberOfPeels (%d), max %.1f/255, rms %.1f/255 (not ordered beyond the peels)" % (
+          len(messages), 255 * err.max(), 255 * np.sqrt((err ** 2).mean())))
 sys.exit(checks.finish())
