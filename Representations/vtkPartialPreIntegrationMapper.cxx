@@ -10,7 +10,6 @@
 #include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
-#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
@@ -108,35 +107,10 @@ void vtkPartialPreIntegrationMapper::GetLastCellOrder(vtkIdTypeArray* ids)
   }
 }
 
-// One render: bring the mesh, the scalars, the isosurfaces and the transfer
-// function up to date (each only when it changed), order the cells for this
-// view, cut the cells that nodes (and iso values) cut into pieces, draw them
-// into a float image and composite it over the renderer's. Internals has one
-// method per phase.
-namespace
-{
-// Visible translucent geometry other than volumes.
-bool HasTranslucentGeometry(vtkRenderer* renderer)
-{
-  vtkPropCollection* props = renderer->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* prop = props->GetNextProp(it))
-  {
-    if (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) &&
-      prop->HasTranslucentPolygonalGeometry())
-    {
-      return true;
-    }
-  }
-  return false;
-}
-}
-
 bool vtkPartialPreIntegrationMapper::AvoidDepthPeelingForVolumes(vtkRenderer* renderer)
 {
   if (!renderer || !renderer->GetUseDepthPeeling() || !renderer->GetUseDepthPeelingForVolumes() ||
-    !HasTranslucentGeometry(renderer))
+    !Internals::HasTranslucentGeometry(renderer))
   {
     return false;
   }
@@ -167,6 +141,11 @@ vtkOpenGLRenderPass* DepthPeelingPass(vtkVolume* volume)
 }
 }
 
+// One render: bring the mesh, the scalars, the isosurfaces and the transfer
+// function up to date (each only when it changed), order the cells for this
+// view, cut the cells that nodes (and iso values) cut into pieces, draw them
+// into a float image and composite it over the renderer's. Internals has one
+// method per phase.
 void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& I = *this->Impl;
@@ -187,28 +166,7 @@ void vtkPartialPreIntegrationMapper::Render(vtkRenderer* renderer, vtkVolume* vo
     this->AvoidDepthPeelingForVolumes(renderer); // a stage not known: from the next frame on
     return;
   }
-  // the layers the peels did not reach: VTK alpha-blends them, unordered
-  if (peel == Internals::PEEL_BLENDING && !this->WarnedPeelBlending)
-  {
-    vtkWarningMacro("Some pixels have more translucent layers than the renderer's "
-                    "MaximumNumberOfPeels ("
-      << renderer->GetMaximumNumberOfPeels()
-      << "; or fewer pixels were left than its OcclusionRatio): VTK alpha-blends the layers "
-         "beyond, not in depth order with the volume; raise MaximumNumberOfPeels (in ParaView "
-         "the view's Maximum Number Of Peels)");
-    this->WarnedPeelBlending = true;
-  }
-  // without the peels, VTK draws translucent geometry before the volumes: say so once
-  const bool unordered = !peelPass && HasTranslucentGeometry(renderer);
-  if (unordered && !this->WarnedTranslucentGeometry)
-  {
-    vtkWarningMacro("Translucent geometry is composited in depth order with this volume only "
-                    "with the renderer's depth peeling for volumes (UseDepthPeeling and "
-                    "UseDepthPeelingForVolumes; in ParaView the view's Depth Peeling and Depth "
-                    "Peeling for Volumes): without it the volume is drawn over the translucent "
-                    "geometry");
-  }
-  this->WarnedTranslucentGeometry = unordered;
+  I.WarnTranslucentGeometry(this, renderer, peelPass != nullptr, peel);
   I.UseWindow(win);
   vtkOpenGLClearErrorMacro();
   Internals::Profile profile(this);

@@ -358,8 +358,6 @@ protected:
   int TransferFunctionSize = 4096;
   double MaximumPiecesPerCell = 2.5;
   int LastImageSize[2] = { 0, 0 };
-  bool WarnedTranslucentGeometry = false; // translucent geometry drawn unordered, warned
-  bool WarnedPeelBlending = false;        // layers beyond the peels alpha-blended, warned
   vtkIdType GPUMemoryBytes = 0;
   vtkIdType NumberOfCellsRendered = 0;
   vtkIdType NumberOfPiecesRendered = 0;

@@ -209,6 +209,50 @@ const char* PeelDefine(int stage)
 }
 }
 
+bool vtkPartialPreIntegrationMapper::Internals::HasTranslucentGeometry(vtkRenderer* renderer)
+{
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) &&
+      prop->HasTranslucentPolygonalGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Where translucent geometry is not ordered with the volume, say so once:
+// without the peels (VTK draws it before the volumes), and for the layers
+// the peels did not reach (VTK alpha-blends them).
+void vtkPartialPreIntegrationMapper::Internals::WarnTranslucentGeometry(
+  Mapper* self, vtkRenderer* renderer, bool peeling, int stage)
+{
+  if (stage == PEEL_BLENDING && !this->WarnedPeelBlending)
+  {
+    vtkWarningWithObjectMacro(self,
+      "Some pixels have more translucent layers than the renderer's MaximumNumberOfPeels ("
+        << renderer->GetMaximumNumberOfPeels()
+        << "; or fewer pixels were left than its OcclusionRatio): VTK alpha-blends the layers "
+           "beyond, not in depth order with the volume; raise MaximumNumberOfPeels (in ParaView "
+           "the view's Maximum Number Of Peels)");
+    this->WarnedPeelBlending = true;
+  }
+  const bool unordered = !peeling && HasTranslucentGeometry(renderer);
+  if (unordered && !this->WarnedTranslucentGeometry)
+  {
+    vtkWarningWithObjectMacro(self,
+      "Translucent geometry is composited in depth order with this volume only with the "
+      "renderer's depth peeling for volumes (UseDepthPeeling and UseDepthPeelingForVolumes; in "
+      "ParaView the view's Depth Peeling and Depth Peeling for Volumes): without it the volume "
+      "is drawn over the translucent geometry");
+  }
+  this->WarnedTranslucentGeometry = unordered;
+}
+
 // vtkDualDepthPeelingPass keeps its stage to itself; what it would put in a
 // volume's shader for it (VTK 9.2's ray-caster code, the names of the
 // textures it binds for that stage) tells which.

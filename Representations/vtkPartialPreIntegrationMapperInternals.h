@@ -94,6 +94,10 @@ public:
   };
   /// The stage pass is drawing volumes in (its volume shader replacements tell it), or PEEL_NONE.
   static int PeelStage(vtkOpenGLRenderPass* pass, Mapper* self, vtkVolume* volume);
+  /// Visible translucent geometry other than volumes in the renderer.
+  static bool HasTranslucentGeometry(vtkRenderer* renderer);
+  /// One warning where translucent geometry is not ordered with the volume.
+  void WarnTranslucentGeometry(Mapper* self, vtkRenderer* renderer, bool peeling, int stage);
 
   /// Wall time of each phase (Mapper::ProfilePhases), waiting for the GPU when asked.
   class Profile
@@ -208,6 +212,8 @@ public:
   vtkNew<vtkTextureObject> DepthTexture; // opaque geometry's depth, this viewport
   int DepthSize[2] = { 0, 0 };
   bool WarnedMultisample = false;
+  bool WarnedTranslucentGeometry = false; // translucent geometry drawn unordered, warned
+  bool WarnedPeelBlending = false;        // layers beyond the peels alpha-blended, warned
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   int FramebufferSize[2] = { 0, 0 };
   // inside a peel: the segments' parts behind (0) and in front of (1) the peel's layers
