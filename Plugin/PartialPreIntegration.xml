@@ -140,6 +140,28 @@
         set it while the mouse moves). 1 turns the trade off; still renders are
         not affected.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="VolumeLOD"
+                         label="Volume LOD"
+                         command="SetVolumeLOD"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>While the mouse moves over a mesh larger than the view's
+        LOD Threshold, draw a coarse volume (the mesh resampled on a grid of
+        about Volume LOD Cells tetrahedra) instead of ParaView's outline. Still
+        renders are not affected.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VolumeLODCells"
+                         label="Volume LOD Cells"
+                         command="SetVolumeLODCells"
+                         number_of_elements="1"
+                         default_values="15000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1000" max="10000000" />
+        <Documentation>About how many tetrahedra the coarse volume of
+        interactive renders has (Volume LOD): fewer draw faster and blurrier.</Documentation>
+      </IntVectorProperty>
       <!-- Isosurfaces of the coloured array inside the volume. The stock
            unstructured-grid volume representation has no isosurface, shade
            or blend mode properties to share, so these are ours, with the
@@ -262,6 +284,8 @@
             <Property name="DepthSortMode" />
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" />
+            <Property name="VolumeLOD" />
+            <Property name="VolumeLODCells" />
             <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
             <Property name="IsosurfacesInVolume" />
             <Property name="BlendMode" />
@@ -299,6 +323,8 @@
             <Property name="DepthSortMode" />
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" />
+            <Property name="VolumeLOD" />
+            <Property name="VolumeLODCells" />
             <Property name="ScalarOpacityUnitDistance" exposed_name="PPIScalarOpacityUnitDistance" />
             <Property name="IsosurfacesInVolume" />
             <Property name="BlendMode" />

@@ -1,21 +1,27 @@
 #include "vtkPartialPreIntegrationRepresentation.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCommand.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkContourValues.h"
+#include "vtkDataSetTriangleFilter.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
+#include "vtkInformationRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPartialPreIntegrationMapper.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkResampleToImage.h"
+#include "vtkThreshold.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
@@ -23,6 +29,8 @@
 #include "vtkVolumeProperty.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 vtkStandardNewMacro(vtkPartialPreIntegrationRepresentation);
@@ -78,6 +86,7 @@ void vtkPartialPreIntegrationRepresentation::SetShade(bool shade)
 //------------------------------------------------------------------------------
 vtkPartialPreIntegrationRepresentation::vtkPartialPreIntegrationRepresentation()
   : Mapper(vtkPartialPreIntegrationMapper::New())
+  , LODVolumeMapper(vtkPartialPreIntegrationMapper::New())
 {
   this->AddVolumeMapper(GetMapperName(), this->Mapper);
   this->Superclass::SetActiveVolumeMapper(GetMapperName());
@@ -93,6 +102,11 @@ vtkPartialPreIntegrationRepresentation::~vtkPartialPreIntegrationRepresentation(
   this->Mapper->RemoveObservers(vtkCommand::ErrorEvent);
   this->Mapper->RemoveObservers(vtkCommand::WarningEvent);
   this->Mapper->Delete();
+  this->LODVolumeMapper->Delete();
+  if (this->LODVolume)
+  {
+    this->LODVolume->Delete();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -191,6 +205,145 @@ void vtkPartialPreIntegrationRepresentation::OnMapperMessage(
   }
   this->Report(event == vtkCommand::ErrorEvent,
     "Partial Pre-Integration: " + text + (todo.empty() ? "" : ". " + todo));
+}
+
+//------------------------------------------------------------------------------
+void vtkPartialPreIntegrationRepresentation::SetVolumeLOD(bool on)
+{
+  if (this->VolumeLOD != on)
+  {
+    this->VolumeLOD = on;
+    this->MarkModified(); // the LOD piece is made again
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPartialPreIntegrationRepresentation::SetVolumeLODCells(int cells)
+{
+  cells = std::max(1000, cells);
+  if (this->VolumeLODCells != cells)
+  {
+    this->VolumeLODCells = cells;
+    this->MarkModified();
+  }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// The mesh resampled on a grid of about `cells` tetrahedra over its bounds
+// (every point array interpolated), tetrahedralized, keeping the cells whose
+// corners all lie in the mesh. nullptr for meshes this small.
+vtkDataObject* CoarseVolume(vtkUnstructuredGrid* grid, int cells)
+{
+  if (!grid || grid->GetNumberOfCells() <= cells)
+  {
+    return nullptr;
+  }
+  double b[6];
+  grid->GetBounds(b);
+  const double size[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };
+  const double volume = std::max(size[0], 1e-30) * std::max(size[1], 1e-30) * std::max(size[2], 1e-30);
+  // 5 tetrahedra per voxel
+  const double h = std::cbrt(volume * 5.0 / cells);
+  int dims[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    dims[a] = std::max(2, static_cast<int>(std::lround(size[a] / h)) + 1);
+  }
+  vtkNew<vtkResampleToImage> resample;
+  resample->SetInputDataObject(grid);
+  resample->SetUseInputBounds(true);
+  resample->SetSamplingDimensions(dims);
+  vtkNew<vtkDataSetTriangleFilter> tetrahedra;
+  tetrahedra->SetInputConnection(resample->GetOutputPort());
+  tetrahedra->TetrahedraOnlyOn();
+  vtkNew<vtkThreshold> inside;
+  inside->SetInputConnection(tetrahedra->GetOutputPort());
+  inside->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, resample->GetMaskArrayName());
+  inside->SetUpperThreshold(0.5); // THRESHOLD_UPPER keeps values >= it
+  inside->SetThresholdFunction(vtkThreshold::THRESHOLD_UPPER);
+  inside->AllScalarsOn();
+  inside->Update();
+  vtkUnstructuredGrid* out = vtkUnstructuredGrid::New();
+  out->ShallowCopy(inside->GetOutput());
+  return out;
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkPartialPreIntegrationRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (request == vtkPVView::REQUEST_UPDATE_LOD())
+  {
+    // the coarse volume where the mesh is large enough, else the stock outline
+    // (the first piece a request sets is the one delivered: one or the other)
+    if (this->LODVolume)
+    {
+      this->LODVolume->Delete();
+    }
+    this->LODVolume = this->VolumeLOD
+      ? CoarseVolume(vtkUnstructuredGrid::SafeDownCast(vtkPVView::GetPiece(inInfo, this)),
+          this->VolumeLODCells)
+      : nullptr;
+    if (!this->LODVolume)
+    {
+      return this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
+    }
+    if (!this->vtkVolumeRepresentation::ProcessViewRequest(request, inInfo, outInfo))
+    {
+      return 0;
+    }
+    vtkPVRenderView::SetPieceLOD(inInfo, this, this->LODVolume);
+    return 1;
+  }
+  if (!this->Superclass::ProcessViewRequest(request, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request == vtkPVView::REQUEST_RENDER() && this->VolumeLOD && inInfo->Has(vtkPVRenderView::USE_LOD()))
+  {
+    vtkAlgorithmOutput* lod = vtkPVRenderView::GetPieceProducerLOD(inInfo, this);
+    vtkDataObject* data =
+      lod && lod->GetProducer() ? lod->GetProducer()->GetOutputDataObject(0) : nullptr;
+    if (vtkUnstructuredGrid::SafeDownCast(data))
+    {
+      // this frame's volume is the coarse one, drawn by the LOD mapper with
+      // the mapper's settings and array (the superclass just set them; the
+      // resampled mesh has every array as point data); the next still
+      // render gives the actor its mapper back (UpdateMapperParameters)
+      vtkPartialPreIntegrationMapper* from = this->Mapper;
+      vtkPartialPreIntegrationMapper* to = this->LODVolumeMapper;
+      to->SetInputConnection(lod);
+      const int mode = from->GetScalarMode();
+      to->SetScalarMode(mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
+          ? VTK_SCALAR_MODE_USE_POINT_FIELD_DATA
+          : (mode == VTK_SCALAR_MODE_USE_CELL_DATA ? VTK_SCALAR_MODE_USE_POINT_DATA : mode));
+      if (from->GetArrayAccessMode() == VTK_GET_ARRAY_BY_ID)
+      {
+        to->SelectScalarArray(from->GetArrayId());
+      }
+      else
+      {
+        to->SelectScalarArray(from->GetArrayName());
+      }
+      to->SetIntegrationMode(from->GetIntegrationMode());
+      to->SetPsiTableSize(from->GetPsiTableSize());
+      to->SetSplitAtTransferFunctionNodes(from->GetSplitAtTransferFunctionNodes());
+      to->SetAttenuationConvention(from->GetAttenuationConvention());
+      to->SetDepthSortMode(from->GetDepthSortMode());
+      to->SetImageSampleDistance(from->GetImageSampleDistance());
+      to->SetInteractiveImageSampleDistance(from->GetInteractiveImageSampleDistance());
+      to->SetIsosurfacesInVolume(from->GetIsosurfacesInVolume());
+      to->SetIsosurfaceOpacity(from->GetIsosurfaceOpacity());
+      to->SetBlendMode(from->GetBlendMode());
+      this->Actor->SetMapper(to);
+      this->Actor->SetEnableLOD(0);
+    }
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -105,6 +105,30 @@ public:
   /// The mapper (always the active volume mapper of this representation).
   vtkPartialPreIntegrationMapper* GetPartialPreIntegrationMapper() { return this->Mapper; }
 
+  ///@{
+  /**
+   * Interactive frames of a large mesh (where ParaView's view renders its
+   * LOD: the data above the view's LOD Threshold) draw, instead of the stock
+   * outline, a coarse volume: the mesh resampled on a grid of about
+   * VolumeLODCells tetrahedra (all point arrays, cells only where every corner
+   * lies in the mesh), rendered by a second mapper with the same settings.
+   * Still frames are unchanged. Off (0) or a mesh with fewer cells: the outline.
+   */
+  void SetVolumeLOD(bool on);
+  vtkGetMacro(VolumeLOD, bool);
+  void SetVolumeLODCells(int cells);
+  vtkGetMacro(VolumeLODCells, int);
+  vtkPartialPreIntegrationMapper* GetLODVolumeMapper() { return this->LODVolumeMapper; }
+  ///@}
+
+  /**
+   * The superclass's, and the volume LOD: REQUEST_UPDATE_LOD makes the coarse
+   * mesh (VolumeLOD) the view's LOD piece, and a REQUEST_RENDER for an LOD
+   * frame gives the actor the LOD volume mapper on it for that frame.
+   */
+  int ProcessViewRequest(
+    vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
+
 protected:
   vtkPartialPreIntegrationRepresentation();
   ~vtkPartialPreIntegrationRepresentation() override;
@@ -154,6 +178,11 @@ protected:
 
   vtkPartialPreIntegrationMapper* Mapper;
   std::set<std::string> Reported;
+  // the volume LOD (interactive frames of large meshes)
+  bool VolumeLOD = true;
+  int VolumeLODCells = 15000; // the XML default too
+  vtkPartialPreIntegrationMapper* LODVolumeMapper;
+  vtkDataObject* LODVolume = nullptr; // the coarse mesh of the last REQUEST_UPDATE_LOD
   int MessagesSinceRender = 0;      // messages (printed or not) since the last render
   bool ShadersFailed = false;       // the mapper could not build its shaders here
   std::string SeparateOpacityError; // why the separate opacity array cannot be used

@@ -75,6 +75,8 @@ endforeach ()
 # reads the opaque depth), as with the stock Volume representation.
 ppi_add_paraview_test(TestParaViewOpaqueGeometry "${PPI_PVPYTHON}" TestParaViewOpaqueGeometry.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
+ppi_add_paraview_test(TestParaViewInteractiveLOD "${PPI_PVPYTHON}" TestParaViewInteractiveLOD.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
 
 # make package: the .deb, unpacked into a temporary root, works with no build tree
 find_program(PPI_DPKG_DEB dpkg-deb)
