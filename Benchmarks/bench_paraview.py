@@ -75,15 +75,17 @@ for name, make in (("Blunt Fin (PLOT3D)", bluntfin), ("wavelet 35^3", wavelet)):
         v.ResetCamera()
         v.LODThreshold = 0.0  # interactive renders use the LOD geometry (default: above 20 MB)
         simple.Render(v)
-        # The view's own Still/InteractiveRender (vtkPVRenderView): the proxy's
-        # skip frames whose properties did not change.
+        # Still frames: the view's own StillRender (vtkPVRenderView; the proxy's
+        # skips frames whose properties did not change). Interactive frames:
+        # the proxy's, as ParaView's interactor renders them: the view's own
+        # InteractiveRender skips the LOD update and would time an empty LOD.
         view = v.GetClientSideObject()
         camera = view.GetActiveCamera()
         camera.Azimuth(30)
         camera.Elevation(20)
         camera.OrthogonalizeViewUp()
         still = timed(view.StillRender, args.frames, camera)
-        interactive = timed(view.InteractiveRender, args.frames, camera)
+        interactive = timed(v.InteractiveRender, args.frames, camera)
         lod = view.GetUsedLODForLastRender()
         cells = ""
         if rep == P.REPRESENTATION:
