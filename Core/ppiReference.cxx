@@ -10,6 +10,16 @@
 
 namespace ppi
 {
+void CompositeLayer(const double rgb[3], double alpha, double rgba[4])
+{
+  const double transparency = 1.0 - rgba[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    rgba[c] += transparency * alpha * rgb[c];
+  }
+  rgba[3] += transparency * alpha;
+}
+
 void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D, double rgba[4],
   const Isosurfaces* surfaces, const double normal[3], const double toEye[3])
 {
@@ -62,12 +72,7 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
       {
         rgb = ShadeSurface(surfaces->Lighting, rgb, normal, toEye);
       }
-      const double transparency = 1.0 - rgba[3];
-      for (int c = 0; c < 3; ++c)
-      {
-        rgba[c] += transparency * surface[3] * rgb[c];
-      }
-      rgba[3] += transparency * surface[3];
+      CompositeLayer(rgb.data(), surface[3], rgba);
     }
     s0 = s1;
   }
@@ -491,7 +496,7 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
         }
         double acc[4] = { 0, 0, 0, 0 };
         // translucent layers on this ray, front to back (ray parameter, index)
-        std::vector<std::pair<double, int>>& layers = layerHits;
+        std::vector<std::pair<double, int>>& layers = layerHits; // no allocation per pixel
         layers.clear();
         for (int l = 0; l < view.NumberOfLayers; ++l)
         {
@@ -511,15 +516,7 @@ void RenderExact(const Mesh& mesh, const TransferFunction& tf, const View& view,
         std::sort(layers.begin(), layers.end());
         size_t nextLayer = 0;
         auto compositeLayer = [&](int l)
-        {
-          const Layer& layer = view.Layers[l];
-          const double a = layer.Opacity, keep = 1.0 - acc[3];
-          for (int c = 0; c < 3; ++c)
-          {
-            acc[c] += keep * a * layer.Colour[c];
-          }
-          acc[3] += keep * a;
-        };
+        { CompositeLayer(view.Layers[l].Colour, view.Layers[l].Opacity, acc); };
         for (; h < hits.size() && hits[h].Pixel == pixel; ++h)
         {
           // the cell's scalar gradient: the normal of its isosurfaces, turned

@@ -47,6 +47,10 @@ void CompositeSegment(const TransferFunction& tf, double sF, double sB, double D
 void CompositeSegment2(const TransferFunction& colour, const TransferFunction& opacity, double cF,
   double cB, double oF, double oB, double D, double rgba[4]);
 
+/// A thin layer of colour rgb and opacity alpha (an isosurface, a
+/// translucent plane) composited behind what rgba already holds.
+void CompositeLayer(const double rgb[3], double alpha, double rgba[4]);
+
 /// RGBTau layout: colour and attenuation (r, g, b, tau) linear from front to
 /// back, one exact step.
 void CompositeLinear(

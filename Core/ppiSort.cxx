@@ -235,6 +235,9 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   uint8_t* behindOut = this->Behind.data();
   int32_t* waitsOut = this->InDegree.data();
   const uint8_t* faceOf = this->MeshCells == n ? this->NeighborFaces.data() : nullptr;
+  // a face with a cell across it that orders the two: not the boundary, nor a
+  // folded link SetMesh has not seen
+  const auto linked = [folded](int32_t code) { return code >= 0 || (code < -1 && folded); };
   ParallelFor(n, 32768,
     [=](size_t, size_t begin, size_t end)
     {
@@ -244,9 +247,9 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
         for (int k = 0; k < 4; ++k)
         {
           const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
-          if (nb < 0 || (code < -1 && !folded))
+          if (!linked(code))
           {
-            continue; // boundary, or folded links SetMesh has not seen
+            continue;
           }
           // across a face, the neighbour is in front where the eye is on its
           // side; folded over each other (the face says nothing), as the
@@ -276,7 +279,7 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
         for (int k = 0; k < 4; ++k)
         {
           const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
-          if (nb < 0 || (code < -1 && !folded))
+          if (!linked(code))
           {
             continue;
           }

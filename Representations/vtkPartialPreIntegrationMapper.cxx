@@ -56,6 +56,39 @@ void vtkPartialPreIntegrationMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "; sorts " << this->SortCount << "\n";
 }
 
+void vtkPartialPreIntegrationMapper::ShallowCopy(vtkAbstractMapper* mapper)
+{
+  this->Superclass::ShallowCopy(mapper);
+  auto* from = vtkPartialPreIntegrationMapper::SafeDownCast(mapper);
+  if (!from)
+  {
+    return;
+  }
+  this->SetScalarMode(from->GetScalarMode());
+  if (from->GetArrayAccessMode() == VTK_GET_ARRAY_BY_ID)
+  {
+    this->SelectScalarArray(from->GetArrayId());
+  }
+  else
+  {
+    this->SelectScalarArray(from->GetArrayName());
+  }
+  this->SetBlendMode(from->GetBlendMode());
+  this->SetIntegrationMode(from->IntegrationMode);
+  this->SetSplitAtTransferFunctionNodes(from->SplitAtTransferFunctionNodes);
+  this->SetMaximumPiecesPerCell(from->MaximumPiecesPerCell);
+  this->SetDepthSortMode(from->DepthSortMode);
+  this->SetAttenuationConvention(from->AttenuationConvention);
+  this->SetIsosurfacesInVolume(from->IsosurfacesInVolume);
+  this->SetIsosurfaceOpacity(from->IsosurfaceOpacity);
+  this->SetPsiTableSize(from->PsiTableSize);
+  this->SetTransferFunctionSize(from->TransferFunctionSize);
+  this->SetImageSampleDistance(from->ImageSampleDistance);
+  this->SetInteractiveImageSampleDistance(from->InteractiveImageSampleDistance);
+  this->SetInteractiveUpdateRate(from->InteractiveUpdateRate);
+  this->SetProfileFrames(from->ProfileFrames);
+}
+
 bool vtkPartialPreIntegrationMapper::IsSupported(vtkRenderWindow* window)
 {
   // GLSL 1.50 with geometry shaders, texture buffers and float render targets

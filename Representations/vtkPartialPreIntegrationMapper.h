@@ -48,6 +48,14 @@ public:
   vtkTypeMacro(vtkPartialPreIntegrationMapper, vtkOpenGLProjectedTetrahedraMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /**
+   * Copies every setting of another vtkPartialPreIntegrationMapper (those
+   * PrintSelf prints, the scalar mode and array, the blend mode): a second
+   * mapper that draws like this one (the ParaView representation's volume
+   * LOD). Not the input, and nothing of the last render.
+   */
+  void ShallowCopy(vtkAbstractMapper* mapper) override;
+
   enum IntegrationModes
   {
     AVERAGE = 0,                 ///< Shirley-Tuchman average colour and attenuation

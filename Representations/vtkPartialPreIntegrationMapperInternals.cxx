@@ -195,18 +195,12 @@ bool vtkPartialPreIntegrationMapper::Internals::HasOpaqueGeometry(
   return opaque;
 }
 
-// The shader program for this frame's features. Every constant the shaders
-// share with C++ is written here, from its one C++ source.
-namespace
+const char* vtkPartialPreIntegrationMapper::Internals::PeelDefine(int stage)
 {
-// the shaders' name of a stage (Internals::PeelStages: 1, 2, 3)
-const char* PeelDefine(int stage)
-{
-  return stage == 1 ? "#define PPI_PEEL_INIT\n"
-    : stage == 2    ? "#define PPI_PEEL_PEELING\n"
-    : stage == 3    ? "#define PPI_PEEL_BLENDING\n"
-                    : "";
-}
+  return stage == PEEL_INIT ? "#define PPI_PEEL_INIT\n"
+    : stage == PEEL_PEELING ? "#define PPI_PEEL_PEELING\n"
+    : stage == PEEL_BLENDING ? "#define PPI_PEEL_BLENDING\n"
+                             : "";
 }
 
 bool vtkPartialPreIntegrationMapper::Internals::HasTranslucentGeometry(vtkRenderer* renderer)
@@ -277,6 +271,8 @@ int vtkPartialPreIntegrationMapper::Internals::PeelStage(
   return inner && outer ? PEEL_INIT : PEEL_NONE;
 }
 
+// The shader program for this frame's features. Every constant the shaders
+// share with C++ is written here, from its one C++ source.
 bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
   Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame)
 {

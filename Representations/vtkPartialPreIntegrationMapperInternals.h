@@ -92,6 +92,8 @@ public:
     PEEL_PEELING = 2,  ///< the volume between this peel's layers and the last's
     PEEL_BLENDING = 3, ///< the volume between the layers left, alpha-blended
   };
+  /// The shaders' #define of a stage (empty for PEEL_NONE).
+  static const char* PeelDefine(int stage);
   /// The stage pass is drawing volumes in (its volume shader replacements tell it), or PEEL_NONE.
   static int PeelStage(vtkOpenGLRenderPass* pass, Mapper* self, vtkVolume* volume);
   /// Visible translucent geometry other than volumes in the renderer.

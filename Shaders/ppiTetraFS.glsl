@@ -517,7 +517,7 @@ vec4 shade(float tIn, float tOut)
     // s grows away from the eye (ds > 0): the piece lies behind its lower
     // bound, the surface at its front; otherwise at its back
     return dScalarNear.x > 0.0 ? layer + (1.0 - layer.a) * volume
-                                         : volume + (1.0 - volume.a) * layer;
+                               : volume + (1.0 - volume.a) * layer;
   }
 #elif defined(PPI_NODES) && PPI_MODE != PPI_MODE_AVERAGE
   {

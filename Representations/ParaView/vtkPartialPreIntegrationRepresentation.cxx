@@ -19,7 +19,6 @@
 #include "vtkPVRenderView.h"
 #include "vtkPartialPreIntegrationMapper.h"
 #include "vtkPointData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkResampleToImage.h"
 #include "vtkThreshold.h"
 #include "vtkRenderer.h"
@@ -94,6 +93,11 @@ vtkPartialPreIntegrationRepresentation::vtkPartialPreIntegrationRepresentation()
     vtkCommand::ErrorEvent, this, &vtkPartialPreIntegrationRepresentation::OnMapperMessage);
   this->Mapper->AddObserver(
     vtkCommand::WarningEvent, this, &vtkPartialPreIntegrationRepresentation::OnMapperMessage);
+  // the LOD mapper's messages are reported as the mapper's
+  this->LODVolumeMapper->AddObserver(
+    vtkCommand::ErrorEvent, this, &vtkPartialPreIntegrationRepresentation::OnMapperMessage);
+  this->LODVolumeMapper->AddObserver(
+    vtkCommand::WarningEvent, this, &vtkPartialPreIntegrationRepresentation::OnMapperMessage);
 }
 
 //------------------------------------------------------------------------------
@@ -102,11 +106,9 @@ vtkPartialPreIntegrationRepresentation::~vtkPartialPreIntegrationRepresentation(
   this->Mapper->RemoveObservers(vtkCommand::ErrorEvent);
   this->Mapper->RemoveObservers(vtkCommand::WarningEvent);
   this->Mapper->Delete();
+  this->LODVolumeMapper->RemoveObservers(vtkCommand::ErrorEvent);
+  this->LODVolumeMapper->RemoveObservers(vtkCommand::WarningEvent);
   this->LODVolumeMapper->Delete();
-  if (this->LODVolume)
-  {
-    this->LODVolume->Delete();
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -234,7 +236,7 @@ namespace
 // The mesh resampled on a grid of about `cells` tetrahedra over its bounds
 // (every point array interpolated), tetrahedralized, keeping the cells whose
 // corners all lie in the mesh. nullptr for meshes this small.
-vtkDataObject* CoarseVolume(vtkUnstructuredGrid* grid, int cells)
+vtkSmartPointer<vtkDataObject> CoarseVolume(vtkUnstructuredGrid* grid, int cells)
 {
   if (!grid || grid->GetNumberOfCells() <= cells)
   {
@@ -266,9 +268,9 @@ vtkDataObject* CoarseVolume(vtkUnstructuredGrid* grid, int cells)
   inside->SetThresholdFunction(vtkThreshold::THRESHOLD_UPPER);
   inside->AllScalarsOn();
   inside->Update();
-  vtkUnstructuredGrid* out = vtkUnstructuredGrid::New();
+  vtkNew<vtkUnstructuredGrid> out;
   out->ShallowCopy(inside->GetOutput());
-  return out;
+  return out.Get();
 }
 }
 
@@ -280,10 +282,6 @@ int vtkPartialPreIntegrationRepresentation::ProcessViewRequest(
   {
     // the coarse volume where the mesh is large enough, else the stock outline
     // (the first piece a request sets is the one delivered: one or the other)
-    if (this->LODVolume)
-    {
-      this->LODVolume->Delete();
-    }
     this->LODVolume = this->VolumeLOD
       ? CoarseVolume(vtkUnstructuredGrid::SafeDownCast(vtkPVView::GetPiece(inInfo, this)),
           this->VolumeLODCells)
@@ -303,7 +301,8 @@ int vtkPartialPreIntegrationRepresentation::ProcessViewRequest(
   {
     return 0;
   }
-  if (request == vtkPVView::REQUEST_RENDER() && this->VolumeLOD && inInfo->Has(vtkPVRenderView::USE_LOD()))
+  if (request == vtkPVView::REQUEST_RENDER() && this->VolumeLOD &&
+    inInfo->Has(vtkPVRenderView::USE_LOD()))
   {
     vtkAlgorithmOutput* lod = vtkPVRenderView::GetPieceProducerLOD(inInfo, this);
     vtkDataObject* data =
@@ -314,31 +313,13 @@ int vtkPartialPreIntegrationRepresentation::ProcessViewRequest(
       // the mapper's settings and array (the superclass just set them; the
       // resampled mesh has every array as point data); the next still
       // render gives the actor its mapper back (UpdateMapperParameters)
-      vtkPartialPreIntegrationMapper* from = this->Mapper;
       vtkPartialPreIntegrationMapper* to = this->LODVolumeMapper;
+      to->ShallowCopy(this->Mapper);
       to->SetInputConnection(lod);
-      const int mode = from->GetScalarMode();
+      const int mode = to->GetScalarMode();
       to->SetScalarMode(mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
           ? VTK_SCALAR_MODE_USE_POINT_FIELD_DATA
           : (mode == VTK_SCALAR_MODE_USE_CELL_DATA ? VTK_SCALAR_MODE_USE_POINT_DATA : mode));
-      if (from->GetArrayAccessMode() == VTK_GET_ARRAY_BY_ID)
-      {
-        to->SelectScalarArray(from->GetArrayId());
-      }
-      else
-      {
-        to->SelectScalarArray(from->GetArrayName());
-      }
-      to->SetIntegrationMode(from->GetIntegrationMode());
-      to->SetPsiTableSize(from->GetPsiTableSize());
-      to->SetSplitAtTransferFunctionNodes(from->GetSplitAtTransferFunctionNodes());
-      to->SetAttenuationConvention(from->GetAttenuationConvention());
-      to->SetDepthSortMode(from->GetDepthSortMode());
-      to->SetImageSampleDistance(from->GetImageSampleDistance());
-      to->SetInteractiveImageSampleDistance(from->GetInteractiveImageSampleDistance());
-      to->SetIsosurfacesInVolume(from->GetIsosurfacesInVolume());
-      to->SetIsosurfaceOpacity(from->GetIsosurfaceOpacity());
-      to->SetBlendMode(from->GetBlendMode());
       this->Actor->SetMapper(to);
       this->Actor->SetEnableLOD(0);
     }

@@ -22,6 +22,7 @@
 #define vtkPartialPreIntegrationRepresentation_h
 
 #include "vtkPartialPreIntegrationParaViewModule.h" // for export macro
+#include "vtkSmartPointer.h" // for LODVolume
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
 #include <set>    // for std::set
@@ -182,7 +183,7 @@ protected:
   bool VolumeLOD = true;
   int VolumeLODCells = 15000; // the XML default too
   vtkPartialPreIntegrationMapper* LODVolumeMapper;
-  vtkDataObject* LODVolume = nullptr; // the coarse mesh of the last REQUEST_UPDATE_LOD
+  vtkSmartPointer<vtkDataObject> LODVolume; // the coarse mesh of the last REQUEST_UPDATE_LOD
   int MessagesSinceRender = 0;      // messages (printed or not) since the last render
   bool ShadersFailed = false;       // the mapper could not build its shaders here
   std::string SeparateOpacityError; // why the separate opacity array cannot be used

@@ -31,17 +31,8 @@ def surface(kind):
         src.SetPoint2(-0.2, 1.2, 0.45)
         src.SetResolution(4, 4)
     else:
-        src = vtk.vtkSphereSource()
-        src.SetCenter(0.5, 0.5, 0.5)
-        src.SetRadius(0.28)
-        src.SetThetaResolution(48)
-        src.SetPhiResolution(48)
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(src.GetOutputPort())
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(0.9, 0.9, 0.9)
-    return actor
+        src = S.sphere_source((0.5, 0.5, 0.5), 0.28)
+    return S.surface_actor(src)
 
 
 for kind in ("plane", "sphere"):

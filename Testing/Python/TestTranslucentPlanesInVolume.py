@@ -42,18 +42,7 @@ SPHERE = (0.8, 0.3, 0.3)  # the opaque sphere's flat colour
 
 
 def sphere_actor():
-    src = vtk.vtkSphereSource()
-    src.SetCenter(0.45, 0.5, 0.5)
-    src.SetRadius(0.22)
-    src.SetThetaResolution(48)
-    src.SetPhiResolution(48)
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(src.GetOutputPort())
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(*SPHERE)
-    actor.GetProperty().LightingOff()
-    return actor
+    return S.surface_actor(S.sphere_source((0.45, 0.5, 0.5), 0.22), colour=SPHERE, lit=False)
 
 
 def plane_actor(plane, colour, opacity):
@@ -68,14 +57,7 @@ def plane_actor(plane, colour, opacity):
     src.SetOrigin(*(centre - 5 * u - 5 * v))
     src.SetPoint1(*(centre + 5 * u - 5 * v))
     src.SetPoint2(*(centre - 5 * u + 5 * v))
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(src.GetOutputPort())
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(*colour)
-    actor.GetProperty().SetOpacity(opacity)
-    actor.GetProperty().LightingOff()
-    return actor
+    return S.surface_actor(src, colour, opacity, lit=False)
 
 
 def exact(sc, planes, depth=None):

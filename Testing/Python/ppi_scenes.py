@@ -556,6 +556,29 @@ def set_isosurfaces(prop, values):
         contours.SetValue(k, v)
 
 
+def surface_actor(source, colour=(0.9, 0.9, 0.9), opacity=1.0, lit=True):
+    """An actor drawing a polydata source in one colour (unlit: exactly that
+    colour), the surfaces the tests put in or around a volume."""
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(source.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*colour)
+    actor.GetProperty().SetOpacity(opacity)
+    if not lit:
+        actor.GetProperty().LightingOff()
+    return actor
+
+
+def sphere_source(centre, radius):
+    src = vtk.vtkSphereSource()
+    src.SetCenter(*centre)
+    src.SetRadius(radius)
+    src.SetThetaResolution(48)
+    src.SetPhiResolution(48)
+    return src
+
+
 def contour_actor(grid, values, prop, opacity=0.5):
     """What a user draws today for isosurfaces in a volume: vtkContourFilter
     polygons of `values`, coloured by the volume's colour function, translucent."""
