@@ -40,7 +40,8 @@ int main(int argc, char** argv)
   std::vector<int32_t> nb(4 * n, -1);
   std::vector<float> planes(16 * n, 0.f);
   for (int r = 0; r < 5; ++r)
-    s.SortTopological(planes.data(), nb.data(), c.data(), sph.data(), n, eye, dir, true, order);
+    s.SortTopological(
+      nullptr, nullptr, planes.data(), nb.data(), c.data(), sph.data(), n, eye, dir, true, order);
   auto t3 = std::chrono::steady_clock::now();
   auto ms = [](auto a, auto b)
   { return std::chrono::duration<double, std::milli>(b - a).count() / 5; };
@@ -68,8 +69,8 @@ int main(int argc, char** argv)
   for (int r = 0; r < reps; ++r)
   {
     ceye[0] = 0.3 + 1e-3 * r;
-    cycles +=
-      s.SortTopological(pl.data(), nbr.data(), cen.data(), sp.data(), nt, ceye, cdir, true, order);
+    cycles += s.SortTopological(pts.data(), tets.data(), pl.data(), nbr.data(), cen.data(),
+      sp.data(), nt, ceye, cdir, true, order);
   }
   auto s3 = std::chrono::steady_clock::now();
   std::printf("convex mesh, %zu cells: per mesh: neighbours and SetMesh %.1f ms (%s, %s); per "

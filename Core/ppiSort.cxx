@@ -193,11 +193,80 @@ int32_t Neighbor(int32_t code)
 {
   return code < -1 ? -2 - code : code;
 }
+
+/// Which side of face k of a tetrahedron the view (eye, 1) or (-direction,
+/// 0) is on, computed from the face's corners in increasing id order so that
+/// both cells sharing the face get the same bits: n = (b - a) x (c - a), then
+/// n . (a - eye) or n . direction. A cell's barycentric coordinate of the
+/// eye across the face (beta_k(eye), or -grad beta_k . direction) has this
+/// sign, times -1 where the cell's FaceSigns bit k is set.
+double FaceSide(
+  const float* points, size_t stride, const uint32_t* tet, int k, const double view[4])
+{
+  uint32_t v[3] = { tet[k == 0 ? 1 : 0], tet[k <= 1 ? 2 : 1], tet[k <= 2 ? 3 : 2] };
+  if (v[0] > v[1])
+  {
+    std::swap(v[0], v[1]);
+  }
+  if (v[1] > v[2])
+  {
+    std::swap(v[1], v[2]);
+  }
+  if (v[0] > v[1])
+  {
+    std::swap(v[0], v[1]);
+  }
+  const float* a = points + stride * v[0];
+  const float* b = points + stride * v[1];
+  const float* c = points + stride * v[2];
+  const double ab[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
+  const double ac[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
+  const double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+    ab[0] * ac[1] - ab[1] * ac[0] };
+  return n[0] * (view[3] * a[0] - view[0]) + n[1] * (view[3] * a[1] - view[1]) +
+    n[2] * (view[3] * a[2] - view[2]);
+}
 }
 
-size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbors,
-  const float* centroids, const double* spheres, size_t n, const double eye[3],
-  const double direction[3], bool perspective, std::vector<uint32_t>& order)
+void DepthSorter::SetFaceSigns(
+  const float* points, const uint32_t* tets, const int32_t* neighbors, size_t n)
+{
+  // beta_k is 1 at corner k: FaceSide's sign with corner k for the eye (on
+  // the faces with a cell across them: the others are never asked)
+  this->FaceSigns.assign(n, 0);
+  for (size_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      if (neighbors[4 * c + k] == -1)
+      {
+        continue;
+      }
+      const float* p = points + this->Stride * tets[4 * c + k];
+      const double corner[4] = { p[0], p[1], p[2], 1.0 };
+      const bool negative = FaceSide(points, this->Stride, tets + 4 * c, k, corner) < 0;
+      this->FaceSigns[c] |= negative ? static_cast<uint8_t>(1u << k) : 0;
+    }
+  }
+  // across a face link (not folded) the two cells lie on its two sides
+  this->FaceSignsOpposite = true;
+  for (size_t slot = 0; slot < 4 * n && this->FaceSignsOpposite; ++slot)
+  {
+    const int32_t nb = neighbors[slot];
+    for (int j = 0; nb >= 0 && j < 4; ++j)
+    {
+      if (neighbors[4 * static_cast<size_t>(nb) + j] == static_cast<int32_t>(slot / 4))
+      {
+        this->FaceSignsOpposite =
+          ((this->FaceSigns[slot / 4] >> (slot % 4)) & 1) != ((this->FaceSigns[nb] >> j) & 1);
+      }
+    }
+  }
+}
+
+size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, const float* planes,
+  const int32_t* neighbors, const float* centroids, const double* spheres, size_t n,
+  const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& order)
 {
   std::vector<uint32_t>& priority = this->Priority;
   // a convex mesh without folded cells: adjacency alone orders it, any order
@@ -217,24 +286,33 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
   {
     this->Rank[priority[r]] = static_cast<uint32_t>(r);
   }
+  if (this->MeshCells != n && this->FaceSigns.size() != n)
+  {
+    this->SetFaceSigns(points, tets, neighbors, n); // SetMesh was not called for this mesh
+  }
   // edges: cell -> the neighbours in front of it (the eye is outside their
   // shared face); soft ones between cells folded over each other, the first
-  // to give way in a cycle. Each cell decides its own faces (Behind), then
-  // counts the neighbours that have it in front (InDegree: the cells it
-  // waits for): two passes over the cells split across threads, each writing
-  // only its own cells
+  // to give way in a cycle. Each cell decides its own faces (Behind) and,
+  // since both cells of a face link compute the same FaceSide, counts the
+  // neighbours that have it in front (InDegree: the cells it waits for) in the
+  // same pass, split across threads, each writing only its own cells. Folded
+  // links are decided by each cell (FoldedFront): their counts take a second
+  // pass that reads the neighbours' decisions.
   this->InDegree.resize(n);
   this->Behind.resize(n);
   if (folded)
   {
     this->FoldedConfidence.resize(this->FoldedSlots.size());
   }
-  // the side of a face's plane g the eye is on: g . (eye, 1), or -g . (direction, 0)
+  // the view: (eye, 1), or (-direction, 0) for a parallel projection
   const double e[4] = { perspective ? eye[0] : -direction[0], perspective ? eye[1] : -direction[1],
     perspective ? eye[2] : -direction[2], perspective ? 1.0 : 0.0 };
   uint8_t* behindOut = this->Behind.data();
   int32_t* waitsOut = this->InDegree.data();
   const uint8_t* faceOf = this->MeshCells == n ? this->NeighborFaces.data() : nullptr;
+  const uint8_t* signs = this->FaceSigns.data();
+  const size_t stride = this->Stride;
+  const bool onePass = !folded && this->FaceSignsOpposite;
   // a face with a cell across it that orders the two: not the boundary, nor a
   // folded link SetMesh has not seen
   const auto linked = [folded](int32_t code) { return code >= 0 || (code < -1 && folded); };
@@ -244,37 +322,6 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
       for (size_t c = begin; c < end; ++c)
       {
         uint8_t behind = 0;
-        for (int k = 0; k < 4; ++k)
-        {
-          const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
-          if (!linked(code))
-          {
-            continue;
-          }
-          // across a face, the neighbour is in front where the eye is on its
-          // side; folded over each other (the face says nothing), as the
-          // reference composites them on the ray through the face's centroid
-          // (FoldedFront)
-          const float* g = planes + 16 * c + 4 * k;
-          const double side = g[0] * e[0] + g[1] * e[1] + g[2] * e[2] + g[3] * e[3];
-          bool front = side < 0;
-          if (code < -1)
-          {
-            float sure = 0;
-            front = this->FoldedFront(
-              planes, neighbors, c, k, static_cast<uint32_t>(nb), eye, direction, perspective, side, &sure);
-            this->FoldedConfidence[this->FoldedIndex(4 * c + k)] = sure;
-          }
-          behind |= front ? static_cast<uint8_t>(1u << k) : 0;
-        }
-        behindOut[c] = behind;
-      }
-    });
-  ParallelFor(n, 32768,
-    [=](size_t, size_t begin, size_t end)
-    {
-      for (size_t c = begin; c < end; ++c)
-      {
         int32_t waits = 0;
         for (int k = 0; k < 4; ++k)
         {
@@ -283,16 +330,56 @@ size_t DepthSorter::SortTopological(const float* planes, const int32_t* neighbor
           {
             continue;
           }
-          int j = faceOf ? faceOf[4 * c + k] : 0;
-          while (!faceOf && j < 3 && Neighbor(neighbors[4 * nb + j]) != static_cast<int32_t>(c))
+          // across a face, the neighbour is in front where the eye is on its
+          // side, and waits where the eye is on this cell's side; folded over
+          // each other (the face says nothing), as the reference composites
+          // them on the ray through the face's centroid (FoldedFront)
+          double side = FaceSide(points, stride, tets + 4 * c, k, e);
+          side = (signs[c] >> k) & 1 ? -side : side;
+          bool front = side < 0;
+          waits += side > 0;
+          if (code < -1)
           {
-            ++j;
+            float sure = 0;
+            front = this->FoldedFront(planes, neighbors, c, k, static_cast<uint32_t>(nb), eye,
+              direction, perspective, side, &sure);
+            this->FoldedConfidence[this->FoldedIndex(4 * c + k)] = sure;
           }
-          waits += (behindOut[nb] >> j) & 1; // nb has c in front: c waits for it
+          behind |= front ? static_cast<uint8_t>(1u << k) : 0;
         }
-        waitsOut[c] = waits;
+        behindOut[c] = behind;
+        if (onePass)
+        {
+          waitsOut[c] = waits;
+        }
       }
     });
+  if (!onePass)
+  {
+    ParallelFor(n, 32768,
+      [=](size_t, size_t begin, size_t end)
+      {
+        for (size_t c = begin; c < end; ++c)
+        {
+          int32_t waits = 0;
+          for (int k = 0; k < 4; ++k)
+          {
+            const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
+            if (!linked(code))
+            {
+              continue;
+            }
+            int j = faceOf ? faceOf[4 * c + k] : 0;
+            while (!faceOf && j < 3 && Neighbor(neighbors[4 * nb + j]) != static_cast<int32_t>(c))
+            {
+              ++j;
+            }
+            waits += (behindOut[nb] >> j) & 1; // nb has c in front: c waits for it
+          }
+          waitsOut[c] = waits;
+        }
+      });
+  }
   if (plain)
   {
     return this->SortPlain(neighbors, centroids, n, eye, direction, perspective, order);
@@ -780,6 +867,8 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
 {
   // Delaunay: across each face link, the far corner outside the cell's circumsphere
   this->MeshCells = n;
+  this->Stride = stride;
+  this->SetFaceSigns(points, tets, neighbors, n);
   this->Delaunay = true;
   // folded links: each slot (4 * cell + face) with its face's centroid
   this->FoldedSlots.clear();
@@ -1231,24 +1320,64 @@ void ScalarPlanes(const float* planes, const float* points, const uint32_t* tets
 
 void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
   const std::vector<float>& nodes, const double* scalarPlanes, const double eye[3],
-  const double direction[3], bool perspective, std::vector<uint32_t>& pieces)
+  const double direction[3], bool perspective, std::vector<uint32_t>& pieces,
+  std::vector<uint32_t>* spans)
 {
-  // a cut cell has one piece per interval it spans: each chunk of the order
-  // counts its pieces, then fills its own part of the list
+  // a cut cell has one piece per interval it spans. Each chunk of the order
+  // reads its cells (far apart in memory: the visibility order) once, keeping
+  // in order each one's first and last interval and the one holding the
+  // eye's value, and counts its pieces; then fills its own part of the list
+  // from what it kept, read in sequence
   const size_t n = order.size(), grain = 32768;
   const size_t chunks = ParallelBlocks(n, grain);
   std::vector<size_t> start(chunks + 1, 0);
+  std::vector<uint32_t> own;
+  std::vector<uint32_t>& span = spans ? *spans : own;
+  span.resize(3 * n); // keeps its capacity: no allocation once grown
+  uint32_t* spanOut = span.data();
   ParallelFor(n, grain,
     [&](size_t chunk, size_t begin, size_t end)
     {
       size_t count = 0;
       for (size_t i = begin; i < end; ++i)
       {
-        if (i + 16 < end)
+        // fetch ahead: the cells' intervals 32 ahead, and 16 ahead the
+        // scalars of those the nodes cut (by then their intervals are here)
+        if (i + 32 < end)
         {
-          __builtin_prefetch(cellNodes + 2 * order[i + 16]); // cells in visibility order: far apart
+          __builtin_prefetch(cellNodes + 2 * order[i + 32]);
+        }
+        if (split && i + 16 < end)
+        {
+          const uint32_t ahead = order[i + 16];
+          if (cellNodes[2 * ahead] < cellNodes[2 * ahead + 1])
+          {
+            __builtin_prefetch(scalarPlanes + 4 * ahead);
+          }
         }
         const uint32_t c = order[i], lo = cellNodes[2 * c], hi = cellNodes[2 * c + 1];
+        uint32_t holding = 0;
+        if (split && lo < hi)
+        {
+          // the cell's scalar at the eye (perspective) or its rate along the view
+          const double* p = scalarPlanes + 4 * c;
+          const double value = perspective
+            ? p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3]
+            : p[0] * direction[0] + p[1] * direction[1] + p[2] * direction[2];
+          // the interval holding that value (parallel: above all when s grows along the view)
+          if (perspective)
+          {
+            holding = static_cast<uint32_t>(
+              std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
+          }
+          else
+          {
+            holding = value > 0.0 ? 0 : static_cast<uint32_t>(nodes.size()) + 1;
+          }
+        }
+        spanOut[3 * i] = lo;
+        spanOut[3 * i + 1] = split ? hi : lo;
+        spanOut[3 * i + 2] = holding;
         count += split && lo < hi ? hi - lo + 1 : 1;
       }
       start[chunk + 1] = 2 * count;
@@ -1269,33 +1398,13 @@ void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, 
       };
       for (size_t i = begin; i < end; ++i)
       {
-        if (i + 16 < end)
-        {
-          __builtin_prefetch(cellNodes + 2 * order[i + 16]);
-          __builtin_prefetch(scalarPlanes + 4 * order[i + 16]);
-        }
-        const uint32_t c = order[i], lo = cellNodes[2 * c], hi = cellNodes[2 * c + 1];
-        if (!split || lo >= hi)
+        const uint32_t c = order[i], lo = spanOut[3 * i], hi = spanOut[3 * i + 1];
+        if (lo >= hi)
         {
           add(c, lo);
           continue;
         }
-        // the cell's scalar at the eye (perspective) or its rate along the view
-        const double* p = scalarPlanes + 4 * c;
-        const double value = perspective
-          ? p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3]
-          : p[0] * direction[0] + p[1] * direction[1] + p[2] * direction[2];
-        // the interval holding that value (parallel: above all when s grows along the view)
-        uint32_t holding;
-        if (perspective)
-        {
-          holding = static_cast<uint32_t>(
-            std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
-        }
-        else
-        {
-          holding = value > 0.0 ? 0 : static_cast<uint32_t>(nodes.size()) + 1;
-        }
+        const uint32_t holding = spanOut[3 * i + 2];
         for (uint32_t j = hi; j >= lo && j > holding; --j)
         {
           add(c, j | PieceClip);

@@ -61,14 +61,18 @@ public:
    * the relation is acyclic and cells do not overlap. Where the order is stuck,
    * the cycle is walked: its least sure soft edge (the two segments' lengths
    * nearest alike) gives way if it has one, otherwise
-   * its farthest cell in priority order goes (and counts as a cycle broken). planes: 16 floats per
-   * cell, the barycentric half-spaces beta_k(x) = dot(xyz, x) + w of its corners (face k is
-   * opposite corner k); neighbors: 4 per cell (TetNeighbors); centroids and spheres as Sort and
-   * SortPower take them. Returns the number of cycles that had to be broken.
+   * its farthest cell in priority order goes (and counts as a cycle broken). points: xyz of
+   * each point, as far apart as SetMesh was told (4 floats if it was not called); tets: 4
+   * point ids per cell; planes: 16 floats per cell, the barycentric half-spaces beta_k(x) =
+   * dot(xyz, x) + w of its corners (face k is opposite corner k); neighbors: 4 per cell
+   * (TetNeighbors); centroids and spheres as Sort and SortPower take them. Which side of a
+   * shared face the eye is on is computed from the points, the same bits for both cells
+   * (FaceSide), so that one pass over the cells gives both what each cell has in front and what
+   * it waits for. Returns the number of cycles that had to be broken.
    */
-  size_t SortTopological(const float* planes, const int32_t* neighbors, const float* centroids,
-    const double* spheres, size_t n, const double eye[3], const double direction[3],
-    bool perspective, std::vector<uint32_t>& order);
+  size_t SortTopological(const float* points, const uint32_t* tets, const float* planes,
+    const int32_t* neighbors, const float* centroids, const double* spheres, size_t n,
+    const double eye[3], const double direction[3], bool perspective, std::vector<uint32_t>& order);
 
   /**
    * Once per mesh, before SortTopological (neighbors from TetNeighbors with
@@ -159,6 +163,13 @@ private:
     float* sure) const;
   std::vector<uint8_t> Behind; // per cell: bit k set if the neighbour across face k is in front
   std::vector<uint8_t> NeighborFaces; // per mesh, per face: its index in the neighbour across it
+  // per mesh, per cell: bit k set where the cell's barycentric coordinate across face k has the
+  // sign opposite to FaceSide's; whether every face link has one cell of each sign (then a cell
+  // knows what its neighbours decide of their shared faces without reading them)
+  void SetFaceSigns(const float* points, const uint32_t* tets, const int32_t* neighbors, size_t n);
+  std::vector<uint8_t> FaceSigns;
+  bool FaceSignsOpposite = false;
+  size_t Stride = 4; // SetMesh's points stride
   std::vector<uint32_t> Keys, KeysTmp, OrderTmp, OrderTmp2;
 };
 
@@ -179,10 +190,12 @@ constexpr uint32_t PieceClip = 0x80000000u;
  * intervals above that value go first, highest first, then those below,
  * lowest first, then the one holding it, which every ray through the cell
  * meets first. scalarPlanes: each cell's scalar as a plane (ScalarPlanes).
+ * spans: a work buffer kept between calls (none: one made for the call).
  */
 void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
   const std::vector<float>& nodes, const double* scalarPlanes, const double eye[3],
-  const double direction[3], bool perspective, std::vector<uint32_t>& pieces);
+  const double direction[3], bool perspective, std::vector<uint32_t>& pieces,
+  std::vector<uint32_t>* spans = nullptr);
 
 /**
  * Each cell's (linear) point scalar as a plane, s(x) = dot(xyz, x) + w, 4

@@ -562,9 +562,9 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
       this->Sorter.SetMesh(this->Points.data(), 4, this->Tets.data(), this->Spheres.data(),
         this->Neighbors.data(), ncells);
     }
-    self->LastSortCycles = static_cast<vtkIdType>(
-      this->Sorter.SortTopological(this->Planes.data(), this->Neighbors.data(),
-        this->Centroids.data(), this->Spheres.data(), ncells, eye, dir, perspective, this->Order));
+    self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Points.data(),
+      this->Tets.data(), this->Planes.data(), this->Neighbors.data(), this->Centroids.data(),
+      this->Spheres.data(), ncells, eye, dir, perspective, this->Order));
   }
   else if (self->DepthSortMode == Mapper::POWER_DISTANCE)
   {
@@ -608,7 +608,8 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame
     return;
   }
   ppi::OrderPieces(this->Order, this->CellNodes.data(), frame.Split, this->NodePositions,
-    this->ScalarPlanes.data(), frame.EyeMC, frame.DirMC, frame.Perspective, this->Pieces);
+    this->ScalarPlanes.data(), frame.EyeMC, frame.DirMC, frame.Perspective, this->Pieces,
+    &this->PieceSpans);
   if (frame.SurfacesOnly)
   {
     size_t kept = 0;
@@ -671,7 +672,7 @@ size_t vtkPartialPreIntegrationMapper::Internals::CPUMemoryBytes() const
     bytes += 4 * v->capacity();
   }
   for (const std::vector<uint32_t>* v : { &this->Tets, &this->PowerOrder, &this->Order,
-         &this->CellNodes, &this->Pieces, &this->PointNodes })
+         &this->CellNodes, &this->Pieces, &this->PieceSpans, &this->PointNodes })
   {
     bytes += 4 * v->capacity();
   }

@@ -156,6 +156,7 @@ public:
   std::vector<uint32_t> CellNodes;  // per drawn cell: ppi::CellNodes
   std::vector<double> ScalarPlanes; // per drawn cell, when cut cells are split: ppi::ScalarPlanes
   std::vector<uint32_t> Pieces; // what is drawn, back to front: cell, interval (ppi::OrderPieces)
+  std::vector<uint32_t> PieceSpans; // ppi::OrderPieces's work buffer
   // what Order and Pieces were made for: reused while the view and the data stay the same
   // (NaN: nothing made yet; NaN never compares equal, no allocation per frame)
   std::array<double, 10> OrderKey = NoKey<10>();

@@ -49,8 +49,9 @@ struct Mesh
     std::vector<uint32_t>& order)
   {
     ppi::SetMaxThreads(threads);
-    return this->Sorter.SortTopological(this->Planes.data(), this->Neighbors.data(),
-      this->Centroids.data(), this->Spheres.data(), this->Cells(), eye, dir, perspective, order);
+    return this->Sorter.SortTopological(this->Points.data(), this->Tets.data(), this->Planes.data(),
+      this->Neighbors.data(), this->Centroids.data(), this->Spheres.data(), this->Cells(), eye, dir,
+      perspective, order);
   }
 };
 
@@ -115,8 +116,7 @@ int main()
 
   const double views[][7] = {
     // eye xyz, direction xyz, perspective
-    { 0.3, 0.4, 3.0, -0.1, -0.13, -1.0, 1 },
-    { -2.1, 0.7, -1.2, 0.8, -0.2, 0.5, 1 },
+    { 0.3, 0.4, 3.0, -0.1, -0.13, -1.0, 1 }, { -2.1, 0.7, -1.2, 0.8, -0.2, 0.5, 1 },
     { 0.05, -0.1, 0.02, 0.0, 0.0, -1.0, 1 }, // inside the mesh
     { 0.0, 0.0, 0.0, 0.3, -0.5, -0.8, 0 },   // parallel
   };
@@ -161,9 +161,11 @@ int main()
     }
     std::vector<uint32_t> p1, p4;
     ppi::SetMaxThreads(1);
-    ppi::OrderPieces(four, cellNodes.data(), true, nodes, scalarPlanes.data(), eye, dir, perspective, p1);
+    ppi::OrderPieces(
+      four, cellNodes.data(), true, nodes, scalarPlanes.data(), eye, dir, perspective, p1);
     ppi::SetMaxThreads(4);
-    ppi::OrderPieces(four, cellNodes.data(), true, nodes, scalarPlanes.data(), eye, dir, perspective, p4);
+    ppi::OrderPieces(
+      four, cellNodes.data(), true, nodes, scalarPlanes.data(), eye, dir, perspective, p4);
     Check(p1 == p4 && p4.size() == 2 * expected, "pieces: the same list on 1 and 4 threads", view);
     ++view;
   }
