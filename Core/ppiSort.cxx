@@ -1320,64 +1320,24 @@ void ScalarPlanes(const float* planes, const float* points, const uint32_t* tets
 
 void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
   const std::vector<float>& nodes, const double* scalarPlanes, const double eye[3],
-  const double direction[3], bool perspective, std::vector<uint32_t>& pieces,
-  std::vector<uint32_t>* spans)
+  const double direction[3], bool perspective, std::vector<uint32_t>& pieces)
 {
-  // a cut cell has one piece per interval it spans. Each chunk of the order
-  // reads its cells (far apart in memory: the visibility order) once, keeping
-  // in order each one's first and last interval and the one holding the
-  // eye's value, and counts its pieces; then fills its own part of the list
-  // from what it kept, read in sequence
+  // a cut cell has one piece per interval it spans: each chunk of the order
+  // counts its pieces, then fills its own part of the list
   const size_t n = order.size(), grain = 32768;
   const size_t chunks = ParallelBlocks(n, grain);
   std::vector<size_t> start(chunks + 1, 0);
-  std::vector<uint32_t> own;
-  std::vector<uint32_t>& span = spans ? *spans : own;
-  span.resize(3 * n); // keeps its capacity: no allocation once grown
-  uint32_t* spanOut = span.data();
   ParallelFor(n, grain,
     [&](size_t chunk, size_t begin, size_t end)
     {
       size_t count = 0;
       for (size_t i = begin; i < end; ++i)
       {
-        // fetch ahead: the cells' intervals 32 ahead, and 16 ahead the
-        // scalars of those the nodes cut (by then their intervals are here)
-        if (i + 32 < end)
+        if (i + 16 < end)
         {
-          __builtin_prefetch(cellNodes + 2 * order[i + 32]);
-        }
-        if (split && i + 16 < end)
-        {
-          const uint32_t ahead = order[i + 16];
-          if (cellNodes[2 * ahead] < cellNodes[2 * ahead + 1])
-          {
-            __builtin_prefetch(scalarPlanes + 4 * ahead);
-          }
+          __builtin_prefetch(cellNodes + 2 * order[i + 16]); // cells in visibility order: far apart
         }
         const uint32_t c = order[i], lo = cellNodes[2 * c], hi = cellNodes[2 * c + 1];
-        uint32_t holding = 0;
-        if (split && lo < hi)
-        {
-          // the cell's scalar at the eye (perspective) or its rate along the view
-          const double* p = scalarPlanes + 4 * c;
-          const double value = perspective
-            ? p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3]
-            : p[0] * direction[0] + p[1] * direction[1] + p[2] * direction[2];
-          // the interval holding that value (parallel: above all when s grows along the view)
-          if (perspective)
-          {
-            holding = static_cast<uint32_t>(
-              std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
-          }
-          else
-          {
-            holding = value > 0.0 ? 0 : static_cast<uint32_t>(nodes.size()) + 1;
-          }
-        }
-        spanOut[3 * i] = lo;
-        spanOut[3 * i + 1] = split ? hi : lo;
-        spanOut[3 * i + 2] = holding;
         count += split && lo < hi ? hi - lo + 1 : 1;
       }
       start[chunk + 1] = 2 * count;
@@ -1398,13 +1358,33 @@ void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, 
       };
       for (size_t i = begin; i < end; ++i)
       {
-        const uint32_t c = order[i], lo = spanOut[3 * i], hi = spanOut[3 * i + 1];
-        if (lo >= hi)
+        if (i + 16 < end)
+        {
+          __builtin_prefetch(cellNodes + 2 * order[i + 16]);
+          __builtin_prefetch(scalarPlanes + 4 * order[i + 16]);
+        }
+        const uint32_t c = order[i], lo = cellNodes[2 * c], hi = cellNodes[2 * c + 1];
+        if (!split || lo >= hi)
         {
           add(c, lo);
           continue;
         }
-        const uint32_t holding = spanOut[3 * i + 2];
+        // the cell's scalar at the eye (perspective) or its rate along the view
+        const double* p = scalarPlanes + 4 * c;
+        const double value = perspective
+          ? p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3]
+          : p[0] * direction[0] + p[1] * direction[1] + p[2] * direction[2];
+        // the interval holding that value (parallel: above all when s grows along the view)
+        uint32_t holding;
+        if (perspective)
+        {
+          holding = static_cast<uint32_t>(
+            std::upper_bound(nodes.begin(), nodes.end(), value) - nodes.begin());
+        }
+        else
+        {
+          holding = value > 0.0 ? 0 : static_cast<uint32_t>(nodes.size()) + 1;
+        }
         for (uint32_t j = hi; j >= lo && j > holding; --j)
         {
           add(c, j | PieceClip);

@@ -190,12 +190,10 @@ constexpr uint32_t PieceClip = 0x80000000u;
  * intervals above that value go first, highest first, then those below,
  * lowest first, then the one holding it, which every ray through the cell
  * meets first. scalarPlanes: each cell's scalar as a plane (ScalarPlanes).
- * spans: a work buffer kept between calls (none: one made for the call).
  */
 void OrderPieces(const std::vector<uint32_t>& order, const uint32_t* cellNodes, bool split,
   const std::vector<float>& nodes, const double* scalarPlanes, const double eye[3],
-  const double direction[3], bool perspective, std::vector<uint32_t>& pieces,
-  std::vector<uint32_t>* spans = nullptr);
+  const double direction[3], bool perspective, std::vector<uint32_t>& pieces);
 
 /**
  * Each cell's (linear) point scalar as a plane, s(x) = dot(xyz, x) + w, 4

@@ -17,6 +17,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPoints.h"
 #include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
@@ -34,7 +35,15 @@ vtkUnstructuredGrid* vtkPartialPreIntegrationMapper::Internals::Tetrahedra(
   {
     return nullptr; // nothing to draw
   }
-  if (input->IsHomogeneous() && input->GetCellType(0) == VTK_TETRA)
+  // IsHomogeneous reads every cell's type: once per change of the input
+  vtkUnsignedCharArray* types = input->GetCellTypesArray();
+  const std::array<vtkMTimeType, 2> typesKey = { input->GetMTime(), types ? types->GetMTime() : 0 };
+  if (typesKey != this->CellTypesKey)
+  {
+    this->AllTetrahedra = input->IsHomogeneous() && input->GetCellType(0) == VTK_TETRA;
+    this->CellTypesKey = typesKey;
+  }
+  if (this->AllTetrahedra)
   {
     return input;
   }
@@ -608,8 +617,7 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame
     return;
   }
   ppi::OrderPieces(this->Order, this->CellNodes.data(), frame.Split, this->NodePositions,
-    this->ScalarPlanes.data(), frame.EyeMC, frame.DirMC, frame.Perspective, this->Pieces,
-    &this->PieceSpans);
+    this->ScalarPlanes.data(), frame.EyeMC, frame.DirMC, frame.Perspective, this->Pieces);
   if (frame.SurfacesOnly)
   {
     size_t kept = 0;
@@ -672,7 +680,7 @@ size_t vtkPartialPreIntegrationMapper::Internals::CPUMemoryBytes() const
     bytes += 4 * v->capacity();
   }
   for (const std::vector<uint32_t>* v : { &this->Tets, &this->PowerOrder, &this->Order,
-         &this->CellNodes, &this->Pieces, &this->PieceSpans, &this->PointNodes })
+         &this->CellNodes, &this->Pieces, &this->PointNodes })
   {
     bytes += 4 * v->capacity();
   }

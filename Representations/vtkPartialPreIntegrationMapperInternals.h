@@ -156,7 +156,6 @@ public:
   std::vector<uint32_t> CellNodes;  // per drawn cell: ppi::CellNodes
   std::vector<double> ScalarPlanes; // per drawn cell, when cut cells are split: ppi::ScalarPlanes
   std::vector<uint32_t> Pieces; // what is drawn, back to front: cell, interval (ppi::OrderPieces)
-  std::vector<uint32_t> PieceSpans; // ppi::OrderPieces's work buffer
   // what Order and Pieces were made for: reused while the view and the data stay the same
   // (NaN: nothing made yet; NaN never compares equal, no allocation per frame)
   std::array<double, 10> OrderKey = NoKey<10>();
@@ -164,6 +163,9 @@ public:
   ppi::DepthSorter Sorter;
   vtkNew<vtkDataSetTriangleFilter> Tetrahedralize; // for inputs with other cells
   vtkMTimeType TetrahedralizedTime = 0;
+  // whether the input is all tetrahedra (a pass over its cells: once per change)
+  std::array<vtkMTimeType, 2> CellTypesKey = { 0, 0 };
+  bool AllTetrahedra = false;
   vtkIdType NonFiniteScalars = 0;
   bool CellData = false;
   double ScalarRange[2] = { 0, 1 }; // of the finite values, in data units
