@@ -510,16 +510,17 @@ size_t DepthSorter::SortPlain(const int32_t* neighbors, const float* centroids, 
       ++cycles;
     }
     // the queue ahead is known: fetch what its cells will read (their
-    // neighbours and faces 16 ahead, the neighbours' counts 8 ahead)
-    if (head + 16 < order.size())
+    // neighbours and faces 32 ahead, the neighbours' counts 16 ahead: in
+    // BenchSort the best of 16/8, 32/16 and 64/32)
+    if (head + 32 < order.size())
     {
-      const uint32_t ahead = order[head + 16];
+      const uint32_t ahead = order[head + 32];
       __builtin_prefetch(neighbors + 4 * ahead);
       __builtin_prefetch(this->Behind.data() + ahead);
     }
-    if (head + 8 < order.size())
+    if (head + 16 < order.size())
     {
-      const uint32_t ahead = order[head + 8];
+      const uint32_t ahead = order[head + 16];
       for (int k = 0; k < 4; ++k)
       {
         const int32_t nb = neighbors[4 * ahead + k];
