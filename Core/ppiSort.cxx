@@ -290,77 +290,44 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
   {
     this->SetFaceSigns(points, tets, neighbors, n); // SetMesh was not called for this mesh
   }
-  // edges: cell -> the neighbours in front of it (the eye is outside their
-  // shared face); soft ones between cells folded over each other, the first
-  // to give way in a cycle. Each cell decides its own faces (Behind) and,
-  // since both cells of a face link compute the same FaceSide, counts the
-  // neighbours that have it in front (InDegree: the cells it waits for) in the
-  // same pass, split across threads, each writing only its own cells. Folded
-  // links are decided by each cell (FoldedFront): their counts take a second
-  // pass that reads the neighbours' decisions.
-  this->InDegree.resize(n);
-  this->Behind.resize(n);
-  if (folded)
+  // the order with the folded links' faces as boundary faces (their pairs
+  // soft); where that breaks cycles, also without them, and the one that
+  // breaks fewer (the crushed can's interpenetrating walls: 444 against 144)
+  const auto attempt = [&](bool foldedFaces) -> size_t
   {
-    this->FoldedConfidence.resize(this->FoldedSlots.size());
-  }
-  // the view: (eye, 1), or (-direction, 0) for a parallel projection
-  const double e[4] = { perspective ? eye[0] : -direction[0], perspective ? eye[1] : -direction[1],
-    perspective ? eye[2] : -direction[2], perspective ? 1.0 : 0.0 };
-  uint8_t* behindOut = this->Behind.data();
-  int32_t* waitsOut = this->InDegree.data();
-  const uint8_t* faceOf = this->MeshCells == n ? this->NeighborFaces.data() : nullptr;
-  const uint8_t* signs = this->FaceSigns.data();
-  const size_t stride = this->Stride;
-  const bool onePass = !folded && this->FaceSignsOpposite;
-  // a face with a cell across it that orders the two: not the boundary, nor a
-  // folded link SetMesh has not seen
-  const auto linked = [folded](int32_t code) { return code >= 0 || (code < -1 && folded); };
-  ParallelFor(n, 32768,
-    [=](size_t, size_t begin, size_t end)
+    // edges: cell -> the neighbours in front of it (the eye is outside their
+    // shared face); soft ones between cells folded over each other, the first
+    // to give way in a cycle. Each cell decides its own faces (Behind) and,
+    // since both cells of a face link compute the same FaceSide, counts the
+    // neighbours that have it in front (InDegree: the cells it waits for) in the
+    // same pass, split across threads, each writing only its own cells. Folded
+    // links are decided by each cell (FoldedFront): their counts take a second
+    // pass that reads the neighbours' decisions.
+    this->InDegree.resize(n);
+    this->Behind.resize(n);
+    if (folded)
     {
-      for (size_t c = begin; c < end; ++c)
-      {
-        uint8_t behind = 0;
-        int32_t waits = 0;
-        for (int k = 0; k < 4; ++k)
-        {
-          const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
-          if (!linked(code))
-          {
-            continue;
-          }
-          // across a face, the neighbour is in front where the eye is on its
-          // side, and waits where the eye is on this cell's side; folded over
-          // each other (the face says nothing), as the reference composites
-          // them on the ray through the face's centroid (FoldedFront)
-          double side = FaceSide(points, stride, tets + 4 * c, k, e);
-          side = (signs[c] >> k) & 1 ? -side : side;
-          bool front = side < 0;
-          waits += side > 0;
-          if (code < -1)
-          {
-            float sure = 0;
-            front = this->FoldedFront(planes, neighbors, c, k, static_cast<uint32_t>(nb), eye,
-              direction, perspective, side, &sure);
-            this->FoldedConfidence[this->FoldedIndex(4 * c + k)] = sure;
-          }
-          behind |= front ? static_cast<uint8_t>(1u << k) : 0;
-        }
-        behindOut[c] = behind;
-        if (onePass)
-        {
-          waitsOut[c] = waits;
-        }
-      }
-    });
-  if (!onePass)
-  {
+      this->FoldedConfidence.resize(this->FoldedSlots.size());
+    }
+    // the view: (eye, 1), or (-direction, 0) for a parallel projection
+    const double e[4] = { perspective ? eye[0] : -direction[0],
+      perspective ? eye[1] : -direction[1], perspective ? eye[2] : -direction[2],
+      perspective ? 1.0 : 0.0 };
+    uint8_t* behindOut = this->Behind.data();
+    int32_t* waitsOut = this->InDegree.data();
+    const uint8_t* faceOf = this->MeshCells == n ? this->NeighborFaces.data() : nullptr;
+    const uint8_t* signs = this->FaceSigns.data();
+    const size_t stride = this->Stride;
+    const bool onePass = !folded && this->FaceSignsOpposite;
+    // a face with a cell across it that orders the two: not the boundary, nor a
+    // folded link SetMesh has not seen
+    const auto linked = [folded](int32_t code) { return code >= 0 || (code < -1 && folded); };
     ParallelFor(n, 32768,
       [=](size_t, size_t begin, size_t end)
       {
         for (size_t c = begin; c < end; ++c)
         {
+          uint8_t behind = 0;
           int32_t waits = 0;
           for (int k = 0; k < 4; ++k)
           {
@@ -369,106 +336,168 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
             {
               continue;
             }
-            int j = faceOf ? faceOf[4 * c + k] : 0;
-            while (!faceOf && j < 3 && Neighbor(neighbors[4 * nb + j]) != static_cast<int32_t>(c))
+            // across a face, the neighbour is in front where the eye is on its
+            // side, and waits where the eye is on this cell's side; folded over
+            // each other (the face says nothing), as the reference composites
+            // them on the ray through the face's centroid (FoldedFront)
+            double side = FaceSide(points, stride, tets + 4 * c, k, e);
+            side = (signs[c] >> k) & 1 ? -side : side;
+            bool front = side < 0;
+            waits += side > 0;
+            if (code < -1)
             {
-              ++j;
+              float sure = 0;
+              front = this->FoldedFront(planes, neighbors, c, k, static_cast<uint32_t>(nb), eye,
+                direction, perspective, side, &sure);
+              this->FoldedConfidence[this->FoldedIndex(4 * c + k)] = sure;
             }
-            waits += (behindOut[nb] >> j) & 1; // nb has c in front: c waits for it
+            behind |= front ? static_cast<uint8_t>(1u << k) : 0;
           }
-          waitsOut[c] = waits;
+          behindOut[c] = behind;
+          if (onePass)
+          {
+            waitsOut[c] = waits;
+          }
         }
       });
-  }
-  if (plain)
-  {
-    return this->SortPlain(neighbors, centroids, n, eye, direction, perspective, order);
-  }
-  // boundary faces rays leave through before those behind them they re-enter through
-  const bool pairs = this->BoundaryCells == n && n > 0 &&
-    this->BoundaryPairs(planes, n, eye, direction, perspective);
-  // Kahn's algorithm, the free cell first in priority order first. Free cells
-  // ahead of the scan position are only flagged (the scan finds them); a heap
-  // holds just those freed behind it. When the priority order is nearly
-  // consistent with adjacency (the centroid order on well-shaped meshes), the
-  // heap stays almost empty and the pass is linear.
-  order.clear();
-  order.reserve(n);
-  this->Heap.clear();
-  this->BeforeStart.clear(); // DropFoldedEdge's, made for this frame's pairs if needed
-  auto later = [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; };
-  size_t scan = 0;   // priority position: every free cell ahead of it is flagged free
-  size_t oldest = 0; // priority position of the first cell not yet output
-  size_t cycles = 0;
-  auto release = [&](uint32_t c)
-  {
-    if (this->Rank[c] < scan)
+    if (!onePass)
     {
-      this->Heap.push_back(c);
-      std::push_heap(this->Heap.begin(), this->Heap.end(), later);
+      ParallelFor(n, 32768,
+        [=](size_t, size_t begin, size_t end)
+        {
+          for (size_t c = begin; c < end; ++c)
+          {
+            int32_t waits = 0;
+            for (int k = 0; k < 4; ++k)
+            {
+              const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
+              if (!linked(code))
+              {
+                continue;
+              }
+              int j = faceOf ? faceOf[4 * c + k] : 0;
+              while (!faceOf && j < 3 && Neighbor(neighbors[4 * nb + j]) != static_cast<int32_t>(c))
+              {
+                ++j;
+              }
+              waits += (behindOut[nb] >> j) & 1; // nb has c in front: c waits for it
+            }
+            waitsOut[c] = waits;
+          }
+        });
     }
+    if (plain)
+    {
+      return this->SortPlain(neighbors, centroids, n, eye, direction, perspective, order);
+    }
+    (void)foldedFaces;
+    // boundary faces rays leave through before those behind them they re-enter through
+    const bool pairs = this->BoundaryCells == n && n > 0 &&
+      this->BoundaryPairs(planes, n, eye, direction, perspective, foldedFaces);
+    // Kahn's algorithm, the free cell first in priority order first. Free cells
+    // ahead of the scan position are only flagged (the scan finds them); a heap
+    // holds just those freed behind it. When the priority order is nearly
+    // consistent with adjacency (the centroid order on well-shaped meshes), the
+    // heap stays almost empty and the pass is linear.
+    order.clear();
+    order.reserve(n);
+    this->Heap.clear();
+    this->BeforeStart.clear(); // DropFoldedEdge's, made for this frame's pairs if needed
+    auto later = [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; };
+    size_t scan = 0;   // priority position: every free cell ahead of it is flagged free
+    size_t oldest = 0; // priority position of the first cell not yet output
+    size_t cycles = 0;
+    auto release = [&](uint32_t c)
+    {
+      if (this->Rank[c] < scan)
+      {
+        this->Heap.push_back(c);
+        std::push_heap(this->Heap.begin(), this->Heap.end(), later);
+      }
+    };
+    while (order.size() < n)
+    {
+      // the first free cell at or after the scan position
+      while (scan < n && this->InDegree[priority[scan]] != 0)
+      {
+        ++scan;
+      }
+      uint32_t c;
+      if (!this->Heap.empty() && (scan >= n || this->Rank[this->Heap.front()] < scan))
+      {
+        std::pop_heap(this->Heap.begin(), this->Heap.end(), later);
+        c = this->Heap.back();
+        this->Heap.pop_back();
+      }
+      else if (scan < n)
+      {
+        c = priority[scan++];
+      }
+      else
+      {
+        // stuck: every cell left waits on another, so the edges make a cycle.
+        // One of folded cells gives way where it has one (their order is the
+        // reference's on some rays only anyway: DropFoldedEdge); otherwise (a
+        // cycle of face links and boundary pairs, or a face-sharing
+        // inconsistency) the farthest cell left goes, and the cycle is counted
+        while (this->InDegree[priority[oldest]] < 0)
+        {
+          ++oldest;
+        }
+        uint32_t farthest = priority[oldest];
+        if (this->DropFoldedEdge(neighbors, pairs, priority[oldest], n, farthest))
+        {
+          continue; // the edge's cell may be free now: found by the scan or the heap
+        }
+        c = farthest;
+        ++cycles;
+      }
+      if (this->InDegree[c] < 0)
+      {
+        continue;
+      }
+      this->InDegree[c] = -1; // done
+      order.push_back(c);
+      for (int k = 0; k < 4; ++k)
+      {
+        if (this->Behind[c] & (1u << k))
+        {
+          const int32_t nb = Neighbor(neighbors[4 * c + k]);
+          if (this->InDegree[nb] > 0 && --this->InDegree[nb] == 0)
+          {
+            release(static_cast<uint32_t>(nb));
+          }
+        }
+      }
+      for (uint32_t e = pairs ? this->AfterStart[c] : 0; pairs && e < this->AfterStart[c + 1]; ++e)
+      {
+        if (this->After[e] == DroppedPair)
+        {
+          continue;
+        }
+        const uint32_t a = this->After[e] & ~SoftPair;
+        if (this->InDegree[a] > 0 && --this->InDegree[a] == 0)
+        {
+          release(a);
+        }
+      }
+    }
+    return cycles;
   };
-  while (order.size() < n)
+  size_t cycles = attempt(true);
+  if (folded && cycles > 0 &&
+    std::find(this->BoundaryFolded.begin(), this->BoundaryFolded.end(), true) !=
+      this->BoundaryFolded.end())
   {
-    // the first free cell at or after the scan position
-    while (scan < n && this->InDegree[priority[scan]] != 0)
+    this->Alternative.swap(order);
+    const size_t without = attempt(false);
+    if (without < cycles)
     {
-      ++scan;
-    }
-    uint32_t c;
-    if (!this->Heap.empty() && (scan >= n || this->Rank[this->Heap.front()] < scan))
-    {
-      std::pop_heap(this->Heap.begin(), this->Heap.end(), later);
-      c = this->Heap.back();
-      this->Heap.pop_back();
-    }
-    else if (scan < n)
-    {
-      c = priority[scan++];
+      cycles = without;
     }
     else
     {
-      // stuck: every cell left waits on another, so the edges make a cycle.
-      // One of folded cells gives way where it has one (their order is the
-      // reference's on some rays only anyway: DropFoldedEdge); otherwise (a
-      // cycle of face links and boundary pairs, or a face-sharing
-      // inconsistency) the farthest cell left goes, and the cycle is counted
-      while (this->InDegree[priority[oldest]] < 0)
-      {
-        ++oldest;
-      }
-      uint32_t farthest = priority[oldest];
-      if (this->DropFoldedEdge(neighbors, pairs, priority[oldest], n, farthest))
-      {
-        continue; // the edge's cell may be free now: found by the scan or the heap
-      }
-      c = farthest;
-      ++cycles;
-    }
-    if (this->InDegree[c] < 0)
-    {
-      continue;
-    }
-    this->InDegree[c] = -1; // done
-    order.push_back(c);
-    for (int k = 0; k < 4; ++k)
-    {
-      if (this->Behind[c] & (1u << k))
-      {
-        const int32_t nb = Neighbor(neighbors[4 * c + k]);
-        if (this->InDegree[nb] > 0 && --this->InDegree[nb] == 0)
-        {
-          release(static_cast<uint32_t>(nb));
-        }
-      }
-    }
-    for (uint32_t e = pairs ? this->AfterStart[c] : 0; pairs && e < this->AfterStart[c + 1]; ++e)
-    {
-      const uint32_t a = this->After[e];
-      if (this->InDegree[a] > 0 && --this->InDegree[a] == 0)
-      {
-        release(a);
-      }
+      order.swap(this->Alternative);
     }
   }
   return cycles;
@@ -556,7 +585,7 @@ bool DepthSorter::DropFoldedEdge(
     this->BeforeStart.assign(n + 1, 0);
     for (uint32_t e = 0; e < this->After.size(); ++e)
     {
-      ++this->BeforeStart[this->After[e] + 1];
+      ++this->BeforeStart[(this->After[e] & ~SoftPair) + 1];
     }
     std::partial_sum(this->BeforeStart.begin(), this->BeforeStart.end(), this->BeforeStart.begin());
     this->Before.resize(this->After.size());
@@ -565,7 +594,7 @@ bool DepthSorter::DropFoldedEdge(
     {
       for (uint32_t e = this->AfterStart[b]; e < this->AfterStart[b + 1]; ++e)
       {
-        this->Before[this->Cursor[this->After[e]]++] = static_cast<uint32_t>(b);
+        this->Before[this->Cursor[this->After[e] & ~SoftPair]++] = static_cast<uint32_t>(b);
       }
     }
   }
@@ -583,32 +612,47 @@ bool DepthSorter::DropFoldedEdge(
   {
     this->Walked[c] = this->Walk;
     int32_t from = -1, face = -1;
-    // folded neighbours first: a cycle through one has a soft edge to drop
-    for (int pass = 0, k = 0; pass < 2 && from < 0; k = (k + 1) % 4, pass += k == 0)
+    // the edges that may give way first (folded neighbours, then pairs
+    // through folded faces), then face links, then the other pairs: a cycle
+    // through a soft edge has one to drop
+    const auto pairFrom = [&](bool soft)
     {
-      const int32_t nb = Neighbor(neighbors[4 * c + k]);
-      if (nb < 0 || this->InDegree[nb] < 0 || (pass == 0) != (neighbors[4 * c + k] < -1))
+      for (uint32_t e = pairs ? this->BeforeStart[c] : 0;
+           from < 0 && pairs && e < this->BeforeStart[c + 1]; ++e)
       {
-        continue;
-      }
-      for (int j = 0; j < 4; ++j)
-      {
-        if ((this->Behind[nb] & (1u << j)) &&
-          Neighbor(neighbors[4 * nb + j]) == static_cast<int32_t>(c))
+        const uint32_t b = this->Before[e];
+        const size_t edge = this->InDegree[b] >= 0 ? this->PairEdge(b, c) : SIZE_MAX;
+        if (edge < this->After.size() && ((this->After[edge] & SoftPair) != 0) == soft)
         {
-          from = nb;
-          face = j;
+          from = static_cast<int32_t>(b);
         }
       }
-    }
-    for (uint32_t e = pairs ? this->BeforeStart[c] : 0;
-         from < 0 && pairs && e < this->BeforeStart[c + 1]; ++e)
+    };
+    for (int pass = 0; pass < 2 && from < 0; ++pass)
     {
-      if (this->InDegree[this->Before[e]] >= 0)
+      for (int k = 0; k < 4 && from < 0; ++k)
       {
-        from = static_cast<int32_t>(this->Before[e]);
+        const int32_t nb = Neighbor(neighbors[4 * c + k]);
+        if (nb < 0 || this->InDegree[nb] < 0 || (pass == 0) != (neighbors[4 * c + k] < -1))
+        {
+          continue;
+        }
+        for (int j = 0; j < 4; ++j)
+        {
+          if ((this->Behind[nb] & (1u << j)) &&
+            Neighbor(neighbors[4 * nb + j]) == static_cast<int32_t>(c))
+          {
+            from = nb;
+            face = j;
+          }
+        }
+      }
+      if (pass == 0)
+      {
+        pairFrom(true);
       }
     }
+    pairFrom(false);
     if (from < 0)
     {
       return false; // an inconsistency: the counts say otherwise (farthest: start)
@@ -640,6 +684,26 @@ bool DepthSorter::DropFoldedEdge(
   }
   if (!weakest)
   {
+    // no folded link in it: a boundary pair through a folded face gives way
+    // if it has one (those faces bound the mesh only where nothing overlaps
+    // the cells across them)
+    inCycle = false;
+    for (const Step& step : this->Path)
+    {
+      inCycle = inCycle || step.To == c;
+      const size_t e = inCycle && step.Face < 0 ? this->PairEdge(step.From, step.To) : SIZE_MAX;
+      if (e < this->After.size() && (this->After[e] & SoftPair))
+      {
+        this->After[e] = DroppedPair;
+        if (--this->InDegree[step.To] == 0)
+        {
+          this->Heap.push_back(step.To);
+          std::push_heap(this->Heap.begin(), this->Heap.end(),
+            [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; });
+        }
+        return true;
+      }
+    }
     return false;
   }
   this->Behind[weakest->From] &= static_cast<uint8_t>(~(1u << weakest->Face));
@@ -651,6 +715,18 @@ bool DepthSorter::DropFoldedEdge(
       [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; });
   }
   return true;
+}
+
+size_t DepthSorter::PairEdge(uint32_t b, uint32_t a) const
+{
+  for (uint32_t e = this->AfterStart[b]; e < this->AfterStart[b + 1]; ++e)
+  {
+    if (this->After[e] != DroppedPair && (this->After[e] & ~SoftPair) == a)
+    {
+      return e;
+    }
+  }
+  return SIZE_MAX;
 }
 
 size_t DepthSorter::FoldedIndex(size_t slot) const
@@ -935,18 +1011,23 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
   }
   this->BoundarySlots.clear();
   this->BoundaryCorners.clear();
-  // edges of the boundary faces: (smaller id, larger id, face, opposite corner)
+  this->BoundaryFolded.clear();
+  // edges of the boundary faces: (smaller id, larger id, face, opposite corner).
+  // A folded link's face is a boundary face of both its cells: they lie on
+  // one side of it, nothing is attached to the other, so rays leave (or
+  // enter) both through it, as through the mesh's boundary
   std::vector<std::array<uint32_t, 4>> edges;
   for (size_t c = 0; c < n; ++c)
   {
     for (int k = 0; k < 4; ++k)
     {
-      if (neighbors[4 * c + k] != -1)
+      if (neighbors[4 * c + k] >= 0)
       {
         continue;
       }
       const uint32_t face = static_cast<uint32_t>(this->BoundarySlots.size());
       this->BoundarySlots.push_back(static_cast<uint32_t>(4 * c + k));
+      this->BoundaryFolded.push_back(neighbors[4 * c + k] < -1);
       uint32_t ids[3];
       for (int j = 0, m = 0; j < 4; ++j)
       {
@@ -969,7 +1050,7 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
   std::sort(edges.begin(), edges.end());
   std::vector<uint32_t> parent(this->BoundarySlots.size());
   std::iota(parent.begin(), parent.end(), 0u);
-  bool convex = !edges.empty();
+  bool convex = !edges.empty() && !this->Folded;
   for (size_t i = 0; i < edges.size() && convex; i += 2)
   {
     const auto& e0 = edges[i];
@@ -1007,13 +1088,14 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
   {
     this->BoundarySlots.clear();
     this->BoundaryCorners.clear();
+    this->BoundaryFolded.clear();
   }
   this->BoundarySlots.shrink_to_fit();
   this->BoundaryCorners.shrink_to_fit();
 }
 
-bool DepthSorter::BoundaryPairs(
-  const float* planes, size_t n, const double eye[3], const double direction[3], bool perspective)
+bool DepthSorter::BoundaryPairs(const float* planes, size_t n, const double eye[3],
+  const double direction[3], bool perspective, bool foldedFaces)
 {
   // screen axes U, V across the direction of view D; depth z along D
   const double dn = std::sqrt(
@@ -1037,6 +1119,10 @@ bool DepthSorter::BoundaryPairs(
   bool whole = false; // an entry face in front of the eye, not clipped
   for (uint32_t f = 0; f < nf; ++f)
   {
+    if (!foldedFaces && this->BoundaryFolded[f])
+    {
+      continue; // neither an entry nor an exit face this time
+    }
     const float* g = planes + 4 * this->BoundarySlots[f];
     const double side = perspective
       ? g[0] * eye[0] + g[1] * eye[1] + g[2] * eye[2] + g[3]
@@ -1272,7 +1358,8 @@ bool DepthSorter::BoundaryPairs(
             }
           }
           this->Pairs.push_back(cellG);
-          this->Pairs.push_back(cellF);
+          this->Pairs.push_back(
+            cellF | (this->BoundaryFolded[f] || this->BoundaryFolded[g] ? SoftPair : 0u));
         }
       }
     }
@@ -1282,7 +1369,7 @@ bool DepthSorter::BoundaryPairs(
   for (size_t i = 0; i < this->Pairs.size(); i += 2)
   {
     ++this->AfterStart[this->Pairs[i] + 1];
-    ++this->InDegree[this->Pairs[i + 1]];
+    ++this->InDegree[this->Pairs[i + 1] & ~SoftPair];
   }
   std::partial_sum(this->AfterStart.begin(), this->AfterStart.end(), this->AfterStart.begin());
   this->After.resize(this->Pairs.size() / 2);

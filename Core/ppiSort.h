@@ -106,13 +106,14 @@ public:
 private:
   void RadixSort(std::vector<uint32_t>& order);
   bool BoundaryPairs(const float* planes, size_t n, const double eye[3], const double direction[3],
-    bool perspective);
+    bool perspective, bool foldedFaces);
   std::vector<uint32_t> Priority, Rank, Heap;
   // per mesh: boundary faces (4 * cell + face) and their corners (9 floats each)
   std::vector<uint32_t> BoundarySlots;
   std::vector<float> BoundaryCorners;
-  size_t BoundaryCells = 0; // the mesh SetMesh saw, if its boundary is not convex
-  size_t MeshCells = 0;     // the mesh SetMesh saw
+  std::vector<bool> BoundaryFolded; // a folded link's face (a boundary face of both its cells)
+  size_t BoundaryCells = 0;         // the mesh SetMesh saw, if its boundary is not convex
+  size_t MeshCells = 0;             // the mesh SetMesh saw
   bool Delaunay = false;
   bool Folded = false; // some cells are folded over their neighbours (TetNeighbors)
   // per view: projected boundary faces, their bins, and the pairs' cells:
@@ -136,6 +137,11 @@ private:
   };
   std::vector<Binned> BinFaces;
   std::vector<uint32_t> Entry, Exit, BinStart, Stamp, Pairs, AfterStart, After;
+  std::vector<uint32_t> Alternative; // SortTopological's first order while it tries another
+  // a pair through a folded face (After, Pairs: the later cell's id with this
+  // bit) gives way in a cycle without a folded link; given way: DroppedPair
+  static constexpr uint32_t SoftPair = 0x80000000u, DroppedPair = 0xffffffffu;
+  size_t PairEdge(uint32_t b, uint32_t a) const; // the index in After of pair b -> a, or SIZE_MAX
   std::vector<int32_t> InDegree;
   size_t SortPlain(const int32_t* neighbors, const float* centroids, size_t n, const double eye[3],
     const double direction[3], bool perspective, std::vector<uint32_t>& order);
