@@ -81,7 +81,8 @@ public:
    *   1e-5 of the circumradius squared, and no cell inverted): if it is and
    *   is not convex, its priority is the power distance, otherwise the
    *   centroid's distance (on a convex mesh adjacency decides all but cycles);
-   * - the boundary faces (those whose neighbour is -1) and whether the
+   * - the boundary faces (those whose neighbour is -1, and the faces of
+   *   folded links: both cells lie on one side, nothing on the other) and whether the
    *   boundary is convex (one closed surface, convex at every edge). Where it
    *   is not, a ray can leave the mesh and enter it again, and SortTopological
    *   also orders the runs: for every face that rays leave a cell A through
