@@ -67,7 +67,9 @@ if case == "can":
 else:
     shape, inverted = case.split("-")[0], case.endswith("-inverted")
     APART_BOUND = BOUND
-    OVERLAP_BOUND = 2 / 1024.0  # measured worst 1.37/1024
+    # measured worst 0.911/1024 (S-inverted, view (25, 35); 1.98/1024 before a folded link's
+    # face became a boundary face of its cells)
+    OVERLAP_BOUND = 1 / 1024.0
     # measured worst 16.0/1024 (S-inverted, view (0, 0); the cell-centre order's 14.6/1024)
     ENTRY_TIE_BOUND = 20 / 1024.0
     VIEWS = [(0, 0, 1.3), (25, 35, 1.3), (80, 10, 1.2)]
