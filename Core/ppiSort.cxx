@@ -91,7 +91,9 @@ size_t DepthSorter::MemoryBytes() const
   {
     words += v->capacity();
   }
-  return 4 * words + this->Behind.capacity() + this->NeighborFaces.capacity();
+  return 4 * (words + this->Alternative.capacity()) + this->Behind.capacity() +
+    this->NeighborFaces.capacity() + this->FaceSigns.capacity() +
+    this->BoundaryFolded.capacity() / 8;
 }
 
 void DepthSorter::RadixSort(std::vector<uint32_t>& order)
@@ -390,7 +392,6 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     {
       return this->SortPlain(neighbors, centroids, n, eye, direction, perspective, order);
     }
-    (void)foldedFaces;
     // boundary faces rays leave through before those behind them they re-enter through
     const bool pairs = this->BoundaryCells == n && n > 0 &&
       this->BoundaryPairs(planes, n, eye, direction, perspective, foldedFaces);
@@ -485,9 +486,7 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     return cycles;
   };
   size_t cycles = attempt(true);
-  if (folded && cycles > 0 &&
-    std::find(this->BoundaryFolded.begin(), this->BoundaryFolded.end(), true) !=
-      this->BoundaryFolded.end())
+  if (folded && cycles > 0 && this->BoundaryCells == n) // folded faces are boundary faces
   {
     this->Alternative.swap(order);
     const size_t without = attempt(false);
@@ -660,6 +659,16 @@ bool DepthSorter::DropFoldedEdge(
     this->Path.push_back({ static_cast<uint32_t>(from), face, c });
     c = static_cast<uint32_t>(from);
   }
+  // a cell the dropped edge frees: the scan has passed every cell, so the heap must hold it
+  const auto release = [this](uint32_t cell)
+  {
+    if (--this->InDegree[cell] == 0)
+    {
+      this->Heap.push_back(cell);
+      std::push_heap(this->Heap.begin(), this->Heap.end(),
+        [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; });
+    }
+  };
   // the cycle is the path from c's first visit on; drop its folded edge whose
   // order was the least sure (FoldedFront), if it has one
   bool inCycle = false;
@@ -695,25 +704,14 @@ bool DepthSorter::DropFoldedEdge(
       if (e < this->After.size() && (this->After[e] & SoftPair))
       {
         this->After[e] = DroppedPair;
-        if (--this->InDegree[step.To] == 0)
-        {
-          this->Heap.push_back(step.To);
-          std::push_heap(this->Heap.begin(), this->Heap.end(),
-            [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; });
-        }
+        release(step.To);
         return true;
       }
     }
     return false;
   }
   this->Behind[weakest->From] &= static_cast<uint8_t>(~(1u << weakest->Face));
-  if (--this->InDegree[weakest->To] == 0)
-  {
-    // the scan has passed every cell: the heap must hold it
-    this->Heap.push_back(weakest->To);
-    std::push_heap(this->Heap.begin(), this->Heap.end(),
-      [this](uint32_t a, uint32_t b) { return this->Rank[a] > this->Rank[b]; });
-  }
+  release(weakest->To);
   return true;
 }
 
