@@ -393,6 +393,21 @@ def colormap_series(frames, quick):
     return out
 
 
+def frame_profile(sc):
+    """Where our frame goes: the mapper's phases (prepare, sort, pieces, draw,
+    composite; seconds), waiting for the GPU after each, medians of 3 frames."""
+    m = sc.mapper
+    m.ProfileFramesOn()
+    profiles = []
+    for k in range(3):
+        sc.camera.Azimuth(1e-3 if k % 2 == 0 else -1e-3)
+        sc.window.Render()
+        profiles.append(m.GetLastFrameProfile())
+    m.ProfileFramesOff()
+    return dict(zip(["prepare", "sort", "pieces", "draw", "composite"],
+                    [float(x) for x in np.median(profiles, axis=0)]))
+
+
 def scaling(frames, quick):
     """Frame time against the number of tetrahedra (wavelet refined) and against image size."""
     out = {"tets": [], "image": []}
@@ -419,16 +434,7 @@ def scaling(frames, quick):
                 # what grows with the mesh: less the float image (16 B/pixel) and the Psi table
                 row["gpu_bytes_per_tet"] = (row["gpu_bytes"] - 16 * w * h - (4 * 512 * 512 if m.GetIntegrationMode() == 1 else 0)) / row["tets"]
                 row["cpu_bytes_per_tet"] = m.GetCPUMemoryBytes() / row["tets"]
-                # where the frame goes: the mapper's phases, waiting for the GPU after each
-                m.ProfileFramesOn()
-                profiles = []
-                for k in range(3):
-                    sc.camera.Azimuth(1e-3 if k % 2 == 0 else -1e-3)
-                    sc.window.Render()
-                    profiles.append(m.GetLastFrameProfile())
-                m.ProfileFramesOff()
-                row["profile_s"] = dict(zip(["prepare", "sort", "pieces", "draw", "composite"],
-                                            [float(x) for x in np.median(profiles, axis=0)]))
+                row["profile_s"] = frame_profile(sc)
             # the same frame with the mesh a few pixels wide: what every cell costs before fragments
             sc.default_view(dolly=0.02)
             row["tiny_view_frame_s"] = sc.render_timed(3)[1]
@@ -444,13 +450,17 @@ def scaling(frames, quick):
     sc.volume.SetScale(20.0 / 25)
     for side in ([128, 256] if quick else [256, 512, 1024]):
         sc.window.SetSize(side, side)
-        for rname, make in [("ours partial pre-integration", ours(1)), ("VTK projected tetrahedra", vtk_pt)]:
+        for rname, make in [("ours partial pre-integration", ours(1)), ("ours average", ours(0)),
+                            ("VTK projected tetrahedra", vtk_pt)]:
             use_mapper(sc, make(), grid)
             sc.default_view()
             first, median = sc.render_timed(frames)
-            out["image"].append({"renderer": rname, "size": [side, side], "tets": grid.GetNumberOfCells(),
-                                 "median_frame_s": median})
-            print("   scaling %4d^2 %-30s median %.3f s" % (side, rname, median), flush=True)
+            row = {"renderer": rname, "size": [side, side], "tets": grid.GetNumberOfCells(), "median_frame_s": median}
+            if rname.startswith("ours"):
+                row["profile_s"] = frame_profile(sc)
+            out["image"].append(row)
+            print("   scaling %4d^2 %-30s median %.3f s %s" % (side, rname, median, row.get("profile_s", "")),
+                  flush=True)
     return out
 
 

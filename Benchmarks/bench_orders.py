@@ -8,8 +8,9 @@ tetrahedra in 8 bits (max over the pixels whose 3x3 neighbourhood the exact
 image covers, rms). Meshes with inverted cells get a second row per order for
 the pixels whose ray crosses overlapping cells (ppi_scenes.overlap_pixels),
 which the first row leaves out: max there but at entry ties (two overlapping
-cells entered at the same point, where the reference's order is left to
-rounding), rms there. Meshes: the folded shells (U, S, with and without
+cells entered at the same point, where no order of whole cells matches the
+reference's per-ray order on every ray), rms there, pixels over 1/1024 there;
+and a third for the entry ties: max, pixels over 1/1024. Meshes: the folded shells (U, S, with and without
 inverted cells), the generated meshes (random_mesh also with 30% and 70% of
 its cells removed at random) and the real datasets.
 
@@ -111,7 +112,8 @@ def measure(name, grid, prop, views, size, inverted=False):
                          "over": e["over"], "ties": e["ties"], "cycles": cycles, "sort_s": float(np.median(sorts)),
                          "overlap_max": e.get("overlap_max"), "overlap_rms": e.get("overlap_rms"),
                          "overlap_pixels": e.get("overlap_pixels"), "entry_ties": e.get("entry_ties"),
-                         "entry_tie_max": e.get("entry_tie_max")})
+                         "entry_tie_max": e.get("entry_tie_max"), "overlap_over": e.get("overlap_over"),
+                         "entry_tie_over": e.get("entry_tie_over")})
         sc.volume.SetMapper(pt)
         sc.window.Render()
         rgb, _ = sc.rgb()
@@ -140,10 +142,11 @@ def table(rows):
             mesh, order, scale("float_max"), scale("rms"), fmt("over", "%d"), fmt("cycles", "%d"),
             "%.1f" % np.median(sort) if sort else "-"))
         if rs[0].get("overlap_max") is not None:
-            lines.append("| %s | %s, where cells overlap | %s | %s | (%s px, %s entry ties) | | |" % (
-                mesh, order, scale("overlap_max"), scale("overlap_rms"), fmt("overlap_pixels", "%d"),
-                fmt("entry_ties", "%d")))
-            lines.append("| %s | %s, at entry ties | %s | | | | |" % (mesh, order, scale("entry_tie_max")))
+            lines.append("| %s | %s, where cells overlap | %s | %s | %s (of %s px, %s entry ties) | | |" % (
+                mesh, order, scale("overlap_max"), scale("overlap_rms"), fmt("overlap_over", "%d"),
+                fmt("overlap_pixels", "%d"), fmt("entry_ties", "%d")))
+            lines.append("| %s | %s, at entry ties | %s | | %s | | |" % (mesh, order, scale("entry_tie_max"),
+                                                                    fmt("entry_tie_over", "%d")))
     return "\n".join(lines)
 
 

@@ -116,9 +116,19 @@ def markdown(results):
                     r["tets"], r["renderer"], 1e3 * p["prepare"], 1e3 * p["sort"], 1e3 * p["pieces"], 1e3 * p["draw"], 1e3 * p["composite"]))
         image_tets = results["scaling"]["image"][0]["tets"] if results["scaling"]["image"] else 0
         lines += ["", "## Frame time against image size (wavelet, %d tetrahedra)" % image_tets, "",
-                  "| size | renderer | median (s) |", "|---|---|---|"]
+                  "Ours: where the frame goes (ProfileFrames), the CPU's phases (prepare, sort, pieces and "
+                  "their upload) apart from the draw.", "",
+                  "| size | renderer | median (s) | ratio to VTK PT | CPU phases (ms) | draw (ms) | composite (ms) |",
+                  "|---|---|---|---|---|---|---|"]
+        vtk_i = {tuple(r["size"]): r["median_frame_s"] for r in results["scaling"]["image"]
+                 if r["renderer"] == "VTK projected tetrahedra"}
         for r in results["scaling"]["image"]:
-            lines.append("| %dx%d | %s | %.3f |" % (r["size"][0], r["size"][1], r["renderer"], r["median_frame_s"]))
+            p = r.get("profile_s")
+            cpu = "%.1f" % (1e3 * (p["prepare"] + p["sort"] + p["pieces"])) if p else "-"
+            ratio = "%.2f" % (r["median_frame_s"] / vtk_i[tuple(r["size"])]) if tuple(r["size"]) in vtk_i else "-"
+            lines.append("| %dx%d | %s | %.3f | %s | %s | %s | %s |" % (
+                r["size"][0], r["size"][1], r["renderer"], r["median_frame_s"], ratio, cpu,
+                "%.1f" % (1e3 * p["draw"]) if p else "-", "%.1f" % (1e3 * p["composite"]) if p else "-"))
     if results.get("isosurface"):
         lines += [""] + isosurface_markdown(results).rstrip("\n").split("\n")
     if results.get("colormap"):

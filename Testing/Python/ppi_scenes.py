@@ -478,7 +478,8 @@ def float_errors(img, exact, grid, camera, bound=1 / 1024.0, values=(), overlap=
     then counted once more or once less): surface_ties. With `overlap`
     (overlap_pixels(..., entry_ties=True)), max and over leave out those
     pixels; overlap_max is the error there but at entry ties, entry_tie_max
-    the error at those, overlap_rms the rms there."""
+    the error at those, overlap_over and entry_tie_over their pixels over
+    `bound`, overlap_rms the rms there."""
     h, w = img.shape[:2]
     diff = img.astype(np.float64) - exact
     d = np.abs(diff).max(axis=2)
@@ -502,6 +503,8 @@ def float_errors(img, exact, grid, camera, bound=1 / 1024.0, values=(), overlap=
         out["overlap_pixels"] = int(overlap.sum())
         out["entry_ties"] = int(tied.sum())
         out["entry_tie_max"] = float(d[both & tied & ~tie].max(initial=0.0))
+        out["overlap_over"] = int((over & overlap & ~tied & ~tie).sum())
+        out["entry_tie_over"] = int((over & tied & ~tie).sum())
     return out
 
 
