@@ -87,12 +87,12 @@ size_t DepthSorter::MemoryBytes() const
     this->BoundaryCorners.capacity() + sizeof(Flat) / 4 * this->Projected.capacity() +
     6 * this->BinFaces.capacity();
   for (const auto* v : { &this->Entry, &this->Exit, &this->BinStart, &this->Stamp, &this->Pairs,
-         &this->AfterStart, &this->After })
+         &this->AfterStart, &this->After, &this->SharedFaces, &this->CellFaces })
   {
     words += v->capacity();
   }
   return 4 * (words + this->Alternative.capacity()) + this->Behind.capacity() +
-    this->NeighborFaces.capacity() + this->FaceSigns.capacity() +
+    this->NeighborFaces.capacity() + this->FaceSigns.capacity() + this->SharedSides.capacity() +
     this->BoundaryFolded.capacity() / 8;
 }
 
@@ -196,16 +196,32 @@ int32_t Neighbor(int32_t code)
   return code < -1 ? -2 - code : code;
 }
 
-/// Which side of face k of a tetrahedron the view (eye, 1) or (-direction,
-/// 0) is on, computed from the face's corners in increasing id order so that
+/// Which side of a face (its three point ids v in increasing order; FaceSide:
+/// face k of a tetrahedron) the view (eye, 1) or (-direction, 0) is on,
+/// computed from the face's corners in increasing id order so that
 /// both cells sharing the face get the same bits: n = (b - a) x (c - a), then
 /// n . (a - eye) or n . direction. A cell's barycentric coordinate of the
 /// eye across the face (beta_k(eye), or -grad beta_k . direction) has this
 /// sign, times -1 where the cell's FaceSigns bit k is set.
-double FaceSide(
-  const float* points, size_t stride, const uint32_t* tet, int k, const double view[4])
+double FaceSideOf(const float* points, size_t stride, const uint32_t v[3], const double view[4])
 {
-  uint32_t v[3] = { tet[k == 0 ? 1 : 0], tet[k <= 1 ? 2 : 1], tet[k <= 2 ? 3 : 2] };
+  const float* a = points + stride * v[0];
+  const float* b = points + stride * v[1];
+  const float* c = points + stride * v[2];
+  const double ab[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
+  const double ac[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
+  const double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+    ab[0] * ac[1] - ab[1] * ac[0] };
+  return n[0] * (view[3] * a[0] - view[0]) + n[1] * (view[3] * a[1] - view[1]) +
+    n[2] * (view[3] * a[2] - view[2]);
+}
+
+/// Face k's three point ids, in increasing order.
+void SortedFace(const uint32_t* tet, int k, uint32_t v[3])
+{
+  v[0] = tet[k == 0 ? 1 : 0];
+  v[1] = tet[k <= 1 ? 2 : 1];
+  v[2] = tet[k <= 2 ? 3 : 2];
   if (v[0] > v[1])
   {
     std::swap(v[0], v[1]);
@@ -218,15 +234,14 @@ double FaceSide(
   {
     std::swap(v[0], v[1]);
   }
-  const float* a = points + stride * v[0];
-  const float* b = points + stride * v[1];
-  const float* c = points + stride * v[2];
-  const double ab[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
-  const double ac[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
-  const double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
-    ab[0] * ac[1] - ab[1] * ac[0] };
-  return n[0] * (view[3] * a[0] - view[0]) + n[1] * (view[3] * a[1] - view[1]) +
-    n[2] * (view[3] * a[2] - view[2]);
+}
+
+double FaceSide(
+  const float* points, size_t stride, const uint32_t* tet, int k, const double view[4])
+{
+  uint32_t v[3];
+  SortedFace(tet, k, v);
+  return FaceSideOf(points, stride, v, view);
 }
 }
 
@@ -324,7 +339,50 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     // a face with a cell across it that orders the two: not the boundary, nor a
     // folded link SetMesh has not seen
     const auto linked = [folded](int32_t code) { return code >= 0 || (code < -1 && folded); };
+    if (onePass && this->MeshCells == n && this->CellFaces.size() == 4 * n)
+    {
+      // each shared face's side once, then each cell reads its faces'
+      const size_t faces = this->SharedFaces.size() / 3;
+      this->SharedSides.resize(faces);
+      int8_t* sides = this->SharedSides.data();
+      const uint32_t* shared = this->SharedFaces.data();
+      ParallelFor(faces, 65536,
+        [=](size_t, size_t begin, size_t end)
+        {
+          for (size_t f = begin; f < end; ++f)
+          {
+            const double side = FaceSideOf(points, stride, shared + 3 * f, e);
+            sides[f] = static_cast<int8_t>((side > 0) - (side < 0));
+          }
+        });
+      const uint32_t* cellFaces = this->CellFaces.data();
+      ParallelFor(n, 32768,
+        [=](size_t, size_t begin, size_t end)
+        {
+          for (size_t c = begin; c < end; ++c)
+          {
+            uint8_t behind = 0;
+            int32_t waits = 0;
+            for (int k = 0; k < 4; ++k)
+            {
+              if (neighbors[4 * c + k] < 0)
+              {
+                continue;
+              }
+              const int side = (signs[c] >> k) & 1 ? -sides[cellFaces[4 * c + k]]
+                                                   : sides[cellFaces[4 * c + k]];
+              waits += side > 0;
+              behind |= side < 0 ? static_cast<uint8_t>(1u << k) : 0;
+            }
+            behindOut[c] = behind;
+            waitsOut[c] = waits;
+          }
+        });
+    }
+    else
+    {
     ParallelFor(n, 32768,
+
       [=](size_t, size_t begin, size_t end)
       {
         for (size_t c = begin; c < end; ++c)
@@ -362,6 +420,7 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
           }
         }
       });
+    }
     if (!onePass)
     {
       ParallelFor(n, 32768,
@@ -977,6 +1036,23 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
       {
         this->NeighborFaces[slot] = j;
       }
+    }
+  }
+  // (only where the frame's pass can use them: no folded links, one cell on each side)
+  const bool shared = !this->Folded && this->FaceSignsOpposite;
+  this->SharedFaces.clear();
+  this->CellFaces.assign(shared ? 4 * n : 0, 0);
+  for (size_t slot = 0; shared && slot < 4 * n; ++slot)
+  {
+    const int32_t nb = neighbors[slot];
+    if (nb >= 0 && static_cast<size_t>(nb) > slot / 4)
+    {
+      const uint32_t f = static_cast<uint32_t>(this->SharedFaces.size() / 3);
+      uint32_t v[3];
+      SortedFace(tets + 4 * (slot / 4), static_cast<int>(slot % 4), v);
+      this->SharedFaces.insert(this->SharedFaces.end(), v, v + 3);
+      this->CellFaces[slot] = f;
+      this->CellFaces[4 * static_cast<size_t>(nb) + this->NeighborFaces[slot]] = f;
     }
   }
   this->FoldedConfidence.assign(this->FoldedSlots.size(), 0.0f);
