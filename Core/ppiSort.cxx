@@ -196,32 +196,16 @@ int32_t Neighbor(int32_t code)
   return code < -1 ? -2 - code : code;
 }
 
-/// Which side of a face (its three point ids v in increasing order; FaceSide:
-/// face k of a tetrahedron) the view (eye, 1) or (-direction, 0) is on,
-/// computed from the face's corners in increasing id order so that
+/// Which side of face k of a tetrahedron the view (eye, 1) or (-direction,
+/// 0) is on, computed from the face's corners in increasing id order so that
 /// both cells sharing the face get the same bits: n = (b - a) x (c - a), then
 /// n . (a - eye) or n . direction. A cell's barycentric coordinate of the
 /// eye across the face (beta_k(eye), or -grad beta_k . direction) has this
 /// sign, times -1 where the cell's FaceSigns bit k is set.
-double FaceSideOf(const float* points, size_t stride, const uint32_t v[3], const double view[4])
+double FaceSide(
+  const float* points, size_t stride, const uint32_t* tet, int k, const double view[4])
 {
-  const float* a = points + stride * v[0];
-  const float* b = points + stride * v[1];
-  const float* c = points + stride * v[2];
-  const double ab[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
-  const double ac[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
-  const double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
-    ab[0] * ac[1] - ab[1] * ac[0] };
-  return n[0] * (view[3] * a[0] - view[0]) + n[1] * (view[3] * a[1] - view[1]) +
-    n[2] * (view[3] * a[2] - view[2]);
-}
-
-/// Face k's three point ids, in increasing order.
-void SortedFace(const uint32_t* tet, int k, uint32_t v[3])
-{
-  v[0] = tet[k == 0 ? 1 : 0];
-  v[1] = tet[k <= 1 ? 2 : 1];
-  v[2] = tet[k <= 2 ? 3 : 2];
+  uint32_t v[3] = { tet[k == 0 ? 1 : 0], tet[k <= 1 ? 2 : 1], tet[k <= 2 ? 3 : 2] };
   if (v[0] > v[1])
   {
     std::swap(v[0], v[1]);
@@ -234,14 +218,15 @@ void SortedFace(const uint32_t* tet, int k, uint32_t v[3])
   {
     std::swap(v[0], v[1]);
   }
-}
-
-double FaceSide(
-  const float* points, size_t stride, const uint32_t* tet, int k, const double view[4])
-{
-  uint32_t v[3];
-  SortedFace(tet, k, v);
-  return FaceSideOf(points, stride, v, view);
+  const float* a = points + stride * v[0];
+  const float* b = points + stride * v[1];
+  const float* c = points + stride * v[2];
+  const double ab[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
+  const double ac[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
+  const double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+    ab[0] * ac[1] - ab[1] * ac[0] };
+  return n[0] * (view[3] * a[0] - view[0]) + n[1] * (view[3] * a[1] - view[1]) +
+    n[2] * (view[3] * a[2] - view[2]);
 }
 }
 
@@ -342,7 +327,7 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     if (onePass && this->MeshCells == n && this->CellFaces.size() == 4 * n)
     {
       // each shared face's side once, then each cell reads its faces'
-      const size_t faces = this->SharedFaces.size() / 3;
+      const size_t faces = this->SharedFaces.size();
       this->SharedSides.resize(faces);
       int8_t* sides = this->SharedSides.data();
       const uint32_t* shared = this->SharedFaces.data();
@@ -351,7 +336,8 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
         {
           for (size_t f = begin; f < end; ++f)
           {
-            const double side = FaceSideOf(points, stride, shared + 3 * f, e);
+            const uint32_t slot = shared[f];
+            const double side = FaceSide(points, stride, tets + 4 * (slot / 4), slot % 4, e);
             sides[f] = static_cast<int8_t>((side > 0) - (side < 0));
           }
         });
@@ -369,8 +355,8 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
               {
                 continue;
               }
-              const int side = (signs[c] >> k) & 1 ? -sides[cellFaces[4 * c + k]]
-                                                   : sides[cellFaces[4 * c + k]];
+              const int side =
+                (signs[c] >> k) & 1 ? -sides[cellFaces[4 * c + k]] : sides[cellFaces[4 * c + k]];
               waits += side > 0;
               behind |= side < 0 ? static_cast<uint8_t>(1u << k) : 0;
             }
@@ -381,45 +367,45 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     }
     else
     {
-    ParallelFor(n, 32768,
+      ParallelFor(n, 32768,
 
-      [=](size_t, size_t begin, size_t end)
-      {
-        for (size_t c = begin; c < end; ++c)
+        [=](size_t, size_t begin, size_t end)
         {
-          uint8_t behind = 0;
-          int32_t waits = 0;
-          for (int k = 0; k < 4; ++k)
+          for (size_t c = begin; c < end; ++c)
           {
-            const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
-            if (!linked(code))
+            uint8_t behind = 0;
+            int32_t waits = 0;
+            for (int k = 0; k < 4; ++k)
             {
-              continue;
+              const int32_t code = neighbors[4 * c + k], nb = Neighbor(code);
+              if (!linked(code))
+              {
+                continue;
+              }
+              // across a face, the neighbour is in front where the eye is on its
+              // side, and waits where the eye is on this cell's side; folded over
+              // each other (the face says nothing), as the reference composites
+              // them on the ray through the face's centroid (FoldedFront)
+              double side = FaceSide(points, stride, tets + 4 * c, k, e);
+              side = (signs[c] >> k) & 1 ? -side : side;
+              bool front = side < 0;
+              waits += side > 0;
+              if (code < -1)
+              {
+                float sure = 0;
+                front = this->FoldedFront(planes, neighbors, c, k, static_cast<uint32_t>(nb), eye,
+                  direction, perspective, side, &sure);
+                this->FoldedConfidence[this->FoldedIndex(4 * c + k)] = sure;
+              }
+              behind |= front ? static_cast<uint8_t>(1u << k) : 0;
             }
-            // across a face, the neighbour is in front where the eye is on its
-            // side, and waits where the eye is on this cell's side; folded over
-            // each other (the face says nothing), as the reference composites
-            // them on the ray through the face's centroid (FoldedFront)
-            double side = FaceSide(points, stride, tets + 4 * c, k, e);
-            side = (signs[c] >> k) & 1 ? -side : side;
-            bool front = side < 0;
-            waits += side > 0;
-            if (code < -1)
+            behindOut[c] = behind;
+            if (onePass)
             {
-              float sure = 0;
-              front = this->FoldedFront(planes, neighbors, c, k, static_cast<uint32_t>(nb), eye,
-                direction, perspective, side, &sure);
-              this->FoldedConfidence[this->FoldedIndex(4 * c + k)] = sure;
+              waitsOut[c] = waits;
             }
-            behind |= front ? static_cast<uint8_t>(1u << k) : 0;
           }
-          behindOut[c] = behind;
-          if (onePass)
-          {
-            waitsOut[c] = waits;
-          }
-        }
-      });
+        });
     }
     if (!onePass)
     {
@@ -1042,17 +1028,22 @@ void DepthSorter::SetMesh(const float* points, size_t stride, const uint32_t* te
   const bool shared = !this->Folded && this->FaceSignsOpposite;
   this->SharedFaces.clear();
   this->CellFaces.assign(shared ? 4 * n : 0, 0);
+  const auto first = [neighbors](size_t slot) // the face's first slot: the lower cell's
+  { return neighbors[slot] >= 0 && static_cast<size_t>(neighbors[slot]) > slot / 4; };
+  size_t faces = 0;
   for (size_t slot = 0; shared && slot < 4 * n; ++slot)
   {
-    const int32_t nb = neighbors[slot];
-    if (nb >= 0 && static_cast<size_t>(nb) > slot / 4)
+    faces += first(slot);
+  }
+  this->SharedFaces.reserve(faces);
+  for (size_t slot = 0; shared && slot < 4 * n; ++slot)
+  {
+    if (first(slot))
     {
-      const uint32_t f = static_cast<uint32_t>(this->SharedFaces.size() / 3);
-      uint32_t v[3];
-      SortedFace(tets + 4 * (slot / 4), static_cast<int>(slot % 4), v);
-      this->SharedFaces.insert(this->SharedFaces.end(), v, v + 3);
+      const uint32_t f = static_cast<uint32_t>(this->SharedFaces.size());
+      this->SharedFaces.push_back(static_cast<uint32_t>(slot));
       this->CellFaces[slot] = f;
-      this->CellFaces[4 * static_cast<size_t>(nb) + this->NeighborFaces[slot]] = f;
+      this->CellFaces[4 * static_cast<size_t>(neighbors[slot]) + this->NeighborFaces[slot]] = f;
     }
   }
   this->FoldedConfidence.assign(this->FoldedSlots.size(), 0.0f);

@@ -176,10 +176,10 @@ private:
   void SetFaceSigns(const float* points, const uint32_t* tets, const int32_t* neighbors, size_t n);
   std::vector<uint8_t> FaceSigns;
   bool FaceSignsOpposite = false;
-  // per mesh: each face two cells share (not folded) once, as its three point
-  // ids in increasing order (SharedFaces), and each slot's index in that list
-  // (CellFaces); per frame the sign of each one's FaceSide (SharedSides): each
-  // shared face's side of the eye is found once, not by both its cells
+  // per mesh: each face two cells share (not folded) once, as the lower
+  // cell's slot (SharedFaces), and each slot's index in that list (CellFaces);
+  // per frame the sign of each one's FaceSide (SharedSides): each shared
+  // face's side of the eye is found once, not by both its cells
   std::vector<uint32_t> SharedFaces, CellFaces;
   std::vector<int8_t> SharedSides;
   size_t Stride = 4; // SetMesh's points stride
