@@ -10,9 +10,10 @@ the pixels whose ray crosses overlapping cells (ppi_scenes.overlap_pixels),
 which the first row leaves out: max there but at entry ties (two overlapping
 cells entered at the same point, where no order of whole cells matches the
 reference's per-ray order on every ray), rms there, pixels over 1/1024 there;
-and a third for the entry ties: max, pixels over 1/1024. Meshes: the folded shells (U, S, with and without
-inverted cells), the generated meshes (random_mesh also with 30% and 70% of
-its cells removed at random) and the real datasets.
+and a third for the entry ties: max, pixels over 1/1024. Meshes: the folded
+shells (U, S, with and without inverted cells), the generated meshes
+(random_mesh also with 30% and 70% of its cells removed at random) and the
+real datasets.
 
     . build/env.sh
     xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 Benchmarks/bench_orders.py \

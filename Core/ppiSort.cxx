@@ -326,7 +326,9 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     const auto linked = [folded](int32_t code) { return code >= 0 || (code < -1 && folded); };
     if (onePass && this->MeshCells == n && this->CellFaces.size() == 4 * n)
     {
-      // each shared face's side once, then each cell reads its faces'
+      // each shared face's side once, then each cell reads its faces' (a pass
+      // of its own: the general one below, reading the sides through a lambda
+      // or a flag, measured 10-15 % slower in BenchSort, alternated)
       const size_t faces = this->SharedFaces.size();
       this->SharedSides.resize(faces);
       int8_t* sides = this->SharedSides.data();
@@ -368,7 +370,6 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     else
     {
       ParallelFor(n, 32768,
-
         [=](size_t, size_t begin, size_t end)
         {
           for (size_t c = begin; c < end; ++c)
