@@ -2,6 +2,7 @@
 # reference renderer and the depth sort.
 add_library(PPICore STATIC
   ppiIsosurface.cxx
+  ppiOverlap.cxx
   ppiPsi.cxx
   ppiReference.cxx
   ppiTransferFunction.cxx

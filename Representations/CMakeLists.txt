@@ -2,7 +2,7 @@
 # VTK-free maths core (Core/) is a static library linked into it and into the
 # tests.
 set(shader_sources)
-foreach (shader IN ITEMS ppiTetraVS ppiTetraGS ppiTetraFS ppiCompositeFS ppiPeelCompositeFS)
+foreach (shader IN ITEMS ppiTetraVS ppiTetraGS ppiTetraFS ppiCompositeFS ppiPeelCompositeFS ppiListResolveFS)
   vtk_encode_string(
     INPUT         "${PPI_SHADER_DIR}/${shader}.glsl"
     NAME          "${shader}"
@@ -22,6 +22,7 @@ vtk_module_add_module(PartialPreIntegration::vtkPartialPreIntegration
     vtkPartialPreIntegrationMapperInternals.cxx
     ${shader_sources}
   PRIVATE_HEADERS
+    ppiGLFragmentLists.h
     ppiGLTextureBuffer.h
     ppiVTKIsosurfaces.h
     ppiVTKTransferFunction.h

@@ -151,6 +151,30 @@ public:
 
   ///@{
   /**
+   * Where cells overlap (a deformed mesh: inverted cells, walls pushed through
+   * each other), no order of whole cells composites every ray as the
+   * reference does, by the segments' midpoints. With PerPixelOverlaps on
+   * (default) and the TOPOLOGICAL order, a mesh with inverted cells is
+   * searched once for the cells that overlap another, and each frame the
+   * pixels they cover keep a list of their fragments (OpenGL 4.3 storage
+   * buffers), composited per pixel in that order: exact there too, at the
+   * cost of memory (32 bytes a fragment on those pixels) and a second draw of
+   * the overlapping cells. Without storage buffers, or inside depth peeling,
+   * the order alone.
+   */
+  vtkSetMacro(PerPixelOverlaps, bool);
+  vtkGetMacro(PerPixelOverlaps, bool);
+  vtkBooleanMacro(PerPixelOverlaps, bool);
+  /// Cells found to overlap another (0: none, or not searched: no inverted cells, another order).
+  vtkGetMacro(LastRenderOverlappingCells, vtkIdType);
+  /// Fragments the last render sorted per pixel (0: none), and pixels whose lists were too long
+  /// to sort (more than 128 fragments: the rest left out; 0 expected).
+  vtkGetMacro(LastRenderListFragments, vtkIdType);
+  vtkGetMacro(LastRenderListOverflow, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * How opacity becomes attenuation: LINEAR (default, tau = opacity / unit
    * distance, as VTK's unstructured-grid mappers) or LOGARITHMIC
    * (tau = -ln(1 - opacity) / unit distance, what image volume rendering
@@ -347,6 +371,10 @@ protected:
   bool SplitAtTransferFunctionNodes = true;
   int DepthSortMode = TOPOLOGICAL;
   vtkIdType LastSortCycles = 0;
+  bool PerPixelOverlaps = true;
+  vtkIdType LastRenderOverlappingCells = 0;
+  vtkIdType LastRenderListFragments = 0;
+  vtkIdType LastRenderListOverflow = 0;
   int AttenuationConvention = LINEAR;
   bool IsosurfacesInVolume = false;
   double IsosurfaceOpacity = 0.5;

@@ -4,6 +4,7 @@
 // vtkPartialPreIntegrationMapperInternals.cxx.
 #include "vtkPartialPreIntegrationMapperInternals.h"
 
+#include "ppiOverlap.h"
 #include "ppiTetra.h"
 #include "ppiVTKIsosurfaces.h"
 
@@ -570,6 +571,14 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
       ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors, this->Planes.data());
       this->Sorter.SetMesh(this->Points.data(), 4, this->Tets.data(), this->Spheres.data(),
         this->Neighbors.data(), ncells);
+      // a mesh with inverted cells: which cells overlap (the pixels they cover go per pixel)
+      this->Overlapping.clear();
+      this->OverlapCount = 0;
+      if (std::any_of(this->Neighbors.begin(), this->Neighbors.end(), [](int32_t m) { return m <= -2; }))
+      {
+        this->OverlapCount =
+          ppi::OverlappingCells(this->Points.data(), 4, this->Tets.data(), ncells, this->Overlapping);
+      }
     }
     self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Points.data(),
       this->Tets.data(), this->Planes.data(), this->Neighbors.data(), this->Centroids.data(),
@@ -612,6 +621,10 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame
   frame.SurfacesOnly = this->Surfaces.SurfacesOnly;
   const std::array<double, 2> piecesKey = { static_cast<double>(frame.Split),
     static_cast<double>(self->TransferFunctionUploadCount) };
+  frame.Lists = self->PerPixelOverlaps && self->DepthSortMode == Mapper::TOPOLOGICAL &&
+    this->OverlapCount > 0 && !frame.Peel && ppi::GLFragmentLists::Supported();
+  self->LastRenderOverlappingCells =
+    self->DepthSortMode == Mapper::TOPOLOGICAL ? static_cast<vtkIdType>(this->OverlapCount) : 0;
   if (piecesKey == this->PiecesKey)
   {
     return;
@@ -634,6 +647,16 @@ void vtkPartialPreIntegrationMapper::Internals::UpdatePieces(Mapper* self, Frame
     this->Pieces.resize(kept);
   }
   this->PieceTB.Upload(this->Pieces, GL_RG32UI);
+  this->OverlapPieces.clear();
+  for (size_t k = 0; this->OverlapCount > 0 && k + 1 < this->Pieces.size(); k += 2)
+  {
+    if (this->Overlapping[this->Pieces[k]])
+    {
+      this->OverlapPieces.push_back(this->Pieces[k]);
+      this->OverlapPieces.push_back(this->Pieces[k + 1]);
+    }
+  }
+  this->OverlapPieceTB.Upload(this->OverlapPieces, GL_RG32UI);
   this->PiecesKey = piecesKey;
 }
 

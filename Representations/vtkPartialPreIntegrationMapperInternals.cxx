@@ -26,6 +26,7 @@
 #include "vtk_glew.h"
 
 #include "ppiCompositeFS.h"
+#include "ppiListResolveFS.h"
 #include "ppiPeelCompositeFS.h"
 #include "ppiTetraFS.h"
 #include "ppiTetraGS.h"
@@ -271,6 +272,19 @@ int vtkPartialPreIntegrationMapper::Internals::PeelStage(
   return inner && outer ? PEEL_INIT : PEEL_NONE;
 }
 
+// The per-pixel lists' extension and constants (ppiGLFragmentLists), for both shaders that use them.
+std::string ListDefines()
+{
+  std::ostringstream defines;
+  defines << "#extension GL_ARB_shader_storage_buffer_object : require\n"
+          << "#extension GL_ARB_shader_bit_encoding : require\n"
+          << "#define PPI_LISTS\n"
+          << "#define PPI_LIST_END " << ppi::GLFragmentLists::End << "u\n"
+          << "#define PPI_LIST_MASKED " << ppi::GLFragmentLists::Masked << "u\n"
+          << "#define PPI_LIST_SORTED " << ppi::GLFragmentLists::Sorted << "\n";
+  return defines.str();
+}
+
 // The shader program for this frame's features. Every constant the shaders
 // share with C++ is written here, from its one C++ source.
 bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
@@ -278,6 +292,10 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
 {
   const bool constantTau = this->ConstantTau && self->IntegrationMode != Mapper::AVERAGE;
   std::ostringstream defines;
+  if (frame.Lists)
+  {
+    defines << ListDefines();
+  }
   defines << "#define PPI_MODE_AVERAGE " << Mapper::AVERAGE << "\n"
           << "#define PPI_MODE_TABLE " << Mapper::PARTIAL_PRE_INTEGRATION << "\n"
           << "#define PPI_MODE_EXACT " << Mapper::EXACT << "\n"
@@ -535,8 +553,6 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     prog->SetUniformi("pointTexture", this->PointTB.Unit);
     this->TetTB.Activate(win);
     prog->SetUniformi("tetTexture", this->TetTB.Unit);
-    this->PieceTB.Activate(win);
-    prog->SetUniformi("pieceTexture", this->PieceTB.Unit);
     if (this->CellData)
     {
       this->CellScalarTB.Activate(win);
@@ -562,7 +578,52 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     const GLboolean depthClamp = glIsEnabled(GL_DEPTH_CLAMP);
     glEnable(GL_DEPTH_CLAMP);
     this->VAO->Bind();
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(this->Pieces.size() / 2));
+    auto draw = [&](ppi::GLTextureBuffer& pieces, size_t count)
+    {
+      pieces.Activate(win);
+      prog->SetUniformi("pieceTexture", pieces.Unit);
+      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count / 2));
+      pieces.Deactivate(win);
+    };
+    self->LastRenderListFragments = self->LastRenderListOverflow = 0;
+    if (frame.Lists)
+    {
+      // overlapping cells: mark the pixels they cover (pass 0), then draw
+      // every piece, the fragments on marked pixels into the lists (pass 1);
+      // lists that overflowed are drawn again with room for them all
+      for (int attempt = 0; attempt < 2; ++attempt)
+      {
+        this->Lists.Prepare(width, height, this->ListCapacity);
+        this->Lists.Bind(prog);
+        prog->SetUniformi("listWidth", width);
+        prog->SetUniformi("listCapacity", static_cast<int>(this->Lists.Capacity));
+        prog->SetUniformi("listPass", 0);
+        draw(this->OverlapPieceTB, this->OverlapPieces.size());
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        prog->SetUniformi("listPass", 1);
+        draw(this->PieceTB, this->Pieces.size());
+        uint32_t counts[2];
+        this->Lists.Counts(counts);
+        self->LastRenderListFragments = counts[0];
+        if (counts[0] <= this->Lists.Capacity)
+        {
+          break;
+        }
+        this->ListCapacity = counts[0] + counts[0] / 4;
+        ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+      }
+      this->Lists.Unbind();
+      this->VAO->Release();
+      this->ResolveLists(win);
+      this->VAO->Bind();
+      uint32_t counts[2];
+      this->Lists.Counts(counts);
+      self->LastRenderListOverflow = counts[1];
+    }
+    else
+    {
+      draw(this->PieceTB, this->Pieces.size());
+    }
     this->VAO->Release();
     if (!depthClamp)
     {
@@ -574,7 +635,6 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     this->PointValueTB.Deactivate(win);
     this->OpacityPositionTB.Deactivate(win);
     this->OpacityValueTB.Deactivate(win);
-    this->PieceTB.Deactivate(win);
     this->TetTB.Deactivate(win);
     this->PointTB.Deactivate(win);
     if (frame.NeedPsi)
@@ -592,6 +652,31 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
       static_cast<unsigned int>(equation[0]), static_cast<unsigned int>(equation[1]));
   }
   ostate->PopFramebufferBindings();
+}
+
+// The per-pixel lists composited over the volume image (bound, blending "over").
+void vtkPartialPreIntegrationMapper::Internals::ResolveLists(vtkOpenGLRenderWindow* win)
+{
+  if (!this->ListResolve)
+  {
+    std::string fs = ppiListResolveFS;
+    vtkShaderProgram::Substitute(fs, "//PPI::Defines", ListDefines());
+    this->ListResolve.reset(new vtkOpenGLQuadHelper(win, nullptr, fs.c_str(), ""));
+  }
+  else
+  {
+    win->GetShaderCache()->ReadyShaderProgram(this->ListResolve->Program);
+  }
+  if (!this->ListResolve->Program)
+  {
+    return;
+  }
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  this->Lists.Bind(this->ListResolve->Program);
+  this->ListResolve->Program->SetUniformi("listWidth", this->FramebufferSize[0]);
+  this->ListResolve->Render();
+  this->Lists.Unbind();
+  win->GetShaderCache()->ReadyShaderProgram(this->Program);
 }
 
 // Composites the volume's image over the renderer's (magnified when coarser).
@@ -688,7 +773,7 @@ void vtkPartialPreIntegrationMapper::Internals::RecordFrame(Mapper* self, const 
   self->NumberOfCellsRendered = static_cast<vtkIdType>(this->Tets.size() / 4);
   self->NumberOfPiecesRendered = static_cast<vtkIdType>(this->Pieces.size() / 2);
   self->GPUMemoryBytes = static_cast<vtkIdType>(this->PointTB.Bytes + this->TetTB.Bytes +
-    this->PieceTB.Bytes + (this->CellData ? this->CellScalarTB.Bytes : 0) +
+    this->PieceTB.Bytes + this->OverlapPieceTB.Bytes + this->Lists.Bytes() + (this->CellData ? this->CellScalarTB.Bytes : 0) +
     this->NodePositionTB.Bytes + this->NodeValueTB.Bytes + this->NodeSurfaceTB.Bytes +
     this->PointValueTB.Bytes + this->OpacityPositionTB.Bytes + this->OpacityValueTB.Bytes +
     (this->DepthSize[0] > 0 ? 4 * static_cast<size_t>(this->DepthSize[0]) * this->DepthSize[1]
@@ -704,6 +789,8 @@ void vtkPartialPreIntegrationMapper::Internals::Release(vtkWindow* win)
     this->PointTB.Release();
     this->TetTB.Release();
     this->PieceTB.Release();
+    this->OverlapPieceTB.Release();
+    this->Lists.Release();
     this->CellScalarTB.Release();
     this->NodePositionTB.Release();
     this->NodeValueTB.Release();
@@ -720,6 +807,7 @@ void vtkPartialPreIntegrationMapper::Internals::Release(vtkWindow* win)
   this->PeelFramebufferSize[0] = this->PeelFramebufferSize[1] = 0;
   this->VAO->ReleaseGraphicsResources();
   this->Composite.reset();
+  this->ListResolve.reset();
   for (std::unique_ptr<vtkOpenGLQuadHelper>& helper : this->PeelComposite)
   {
     helper.reset();

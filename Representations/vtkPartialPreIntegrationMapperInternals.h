@@ -9,6 +9,7 @@
 
 #include "vtkPartialPreIntegrationMapper.h"
 
+#include "ppiGLFragmentLists.h"
 #include "ppiGLTextureBuffer.h"
 #include "ppiIsosurface.h"
 #include "ppiSort.h"
@@ -69,6 +70,7 @@ public:
     double EyeMC[4] = { 0, 0, 0, 1 };  // the eye (parallel: unused) in re-centred model coordinates
     double DirMC[4] = { 0, 0, -1, 0 }; // the direction of view there
     bool Split = false;
+    bool Lists = false; // the pixels overlapping cells cover are sorted per pixel
     bool Opaque = false;
     bool NeedPsi = false;
     bool Surfaces = false;     // isosurfaces are drawn (some node is one, cells are split)
@@ -133,6 +135,7 @@ public:
   bool ReadyProgram(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame);
   void CopyOpaqueDepth(vtkOpenGLRenderWindow* win, const Frame& frame);
   void DrawCells(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame, Profile& profile);
+  void ResolveLists(vtkOpenGLRenderWindow* win);
   void CompositeImage(vtkOpenGLRenderWindow* win, const Frame& frame);
   void CompositePeel(vtkOpenGLRenderWindow* win, const Frame& frame);
   void RecordFrame(Mapper* self, const Frame& frame);
@@ -156,6 +159,11 @@ public:
   std::vector<uint32_t> CellNodes;  // per drawn cell: ppi::CellNodes
   std::vector<double> ScalarPlanes; // per drawn cell, when cut cells are split: ppi::ScalarPlanes
   std::vector<uint32_t> Pieces; // what is drawn, back to front: cell, interval (ppi::OrderPieces)
+  // cells that overlap another (ppi::OverlappingCells; found on meshes with inverted cells,
+  // TOPOLOGICAL), and their pieces: the pixels they cover are composited per pixel
+  std::vector<uint8_t> Overlapping;
+  size_t OverlapCount = 0;
+  std::vector<uint32_t> OverlapPieces;
   // what Order and Pieces were made for: reused while the view and the data stay the same
   // (NaN: nothing made yet; NaN never compares equal, no allocation per frame)
   std::array<double, 10> OrderKey = NoKey<10>();
@@ -207,7 +215,10 @@ public:
   bool WarnedLights = false;
   std::vector<ppi::Light> Lights; // this frame's, view coordinates
 
-  ppi::GLTextureBuffer PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB,
+  ppi::GLFragmentLists Lists;
+  size_t ListCapacity = 1 << 20;
+  std::unique_ptr<vtkOpenGLQuadHelper> ListResolve;
+  ppi::GLTextureBuffer OverlapPieceTB, PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB,
     NodeSurfaceTB, PointValueTB, OpacityPositionTB, OpacityValueTB;
   std::vector<float> NodePositions, NodeValues;       // the key nodes (and iso values), as uploaded
   std::vector<float> OpacityPositions, OpacityValues; // 2 dependent components: the opacity's

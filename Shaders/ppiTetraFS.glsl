@@ -29,6 +29,11 @@
 //                      (its colour lit or not by the geometry shader,
 //                      PPI_SHADE) where its segment meets it
 //   PPI_SURFACES_ONLY  ... and nothing else (ISOSURFACE_BLEND)
+//   PPI_LISTS          cells overlap (ppiGLFragmentLists): listPass 0 marks
+//                      the pixels the overlapping cells cover; in pass 1 a
+//                      fragment on a marked pixel goes to the pixel's list
+//                      with its sort keys (the depths of its cell's segment's
+//                      midpoint and of its own), not to the image
 //   PPI_TWO_SCALARS    dependent components, 2: colour from the scalar through
 //                      the nodes, attenuation from a second scalar through the
 //                      opacity nodes; the parts between the crossings of both,
@@ -55,6 +60,21 @@ flat in vec4 surface;        // the surface at x_{j-1}: rgb, opacity (0: none)
 #if defined(PPI_TWO_SCALARS) || defined(PPI_DIRECT_RGBA)
 in vec4 faceValue;           // the second point values at x (see the geometry shader)
 flat in vec4 cellValue;
+#endif
+#ifdef PPI_LISTS
+layout(std430) buffer ppiListHeads
+{
+  uint listCount;
+  uint listOverflow;
+  uint heads[];
+};
+layout(std430) buffer ppiListNodes
+{
+  uvec4 listNodes[];
+};
+uniform int listPass;
+uniform int listWidth;
+uniform int listCapacity;
 #endif
 #ifdef PPI_TWO_SCALARS
 uniform samplerBuffer opacityPositions;     // sorted values of the opacity function's nodes
@@ -276,6 +296,16 @@ vec4 shade(float tIn, float tOut);
 
 void main()
 {
+#ifdef PPI_LISTS
+  uint listPixel = uint(gl_FragCoord.y) * uint(listWidth) + uint(gl_FragCoord.x);
+  if (listPass == 0)
+  {
+    heads[listPixel] = PPI_LIST_MASKED;
+    gl_FragData[0] = vec4(0.0);
+    return;
+  }
+  bool listed = heads[listPixel] != PPI_LIST_END;
+#endif
 #ifdef PPI_PERSPECTIVE
   d = positionVC - eyeVC;
   vec4 dBary = faceBary - cellBary;
@@ -308,6 +338,9 @@ void main()
   float tNear = -faceScalarNear.y / (dScalarNear.y != 0.0 ? dScalarNear.y : 1.0);
   tIn = dScalarNear.y > 0.0 ? max(tIn, tNear) : tIn;
   tOut = dScalarNear.y < 0.0 ? min(tOut, tNear) : tOut;
+#ifdef PPI_LISTS
+  float cellIn = tIn, cellOut = tOut; // the cell's segment, before a piece clips it
+#endif
 #ifdef PPI_SPLIT
   {
     // a piece of a cell that nodes cut: the part of the segment where the
@@ -336,6 +369,9 @@ void main()
     if (depth < 1.0 && d.z < 0.0)
     {
       tOut = min(tOut, sigmaAtDepth(depth));
+#ifdef PPI_LISTS
+      cellOut = min(cellOut, sigmaAtDepth(depth));
+#endif
     }
   }
 #endif
@@ -400,7 +436,24 @@ void main()
   {
     discard;
   }
-  gl_FragData[0] = shade(tIn, tOut);
+  vec4 colour = shade(tIn, tOut);
+#ifdef PPI_LISTS
+  if (listed)
+  {
+    uint i = atomicAdd(listCount, 1u);
+    if (i < uint(listCapacity))
+    {
+      // keys: view depths (monotonic along the ray) of the midpoints
+      float key = -(positionVC.z + 0.5 * (cellIn + cellOut) * d.z);
+      float pieceKey = -(positionVC.z + 0.5 * (tIn + tOut) * d.z);
+      uint next = atomicExchange(heads[listPixel], i);
+      listNodes[2u * i] = uvec4(next, floatBitsToUint(key), floatBitsToUint(pieceKey), 0u);
+      listNodes[2u * i + 1u] = floatBitsToUint(colour);
+    }
+    colour = vec4(0.0);
+  }
+#endif
+  gl_FragData[0] = colour;
 }
 
 // The segment from sigma = tIn to tOut, integrated: premultiplied RGBA.

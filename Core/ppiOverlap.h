@@ -1,0 +1,38 @@
+/**
+ * @file ppiOverlap.h
+ * @brief Which cells of a tetrahedral mesh overlap another cell, VTK-free.
+ *
+ * A deformed mesh (a crash or forming result) can have cells whose interiors
+ * intersect: inverted cells folded over their neighbours, and walls pushed
+ * through each other. Along a ray through such cells no order of whole cells
+ * composites the segments as the reference does (by their midpoints, per
+ * ray); the mapper sorts the pixels these cells cover per pixel instead.
+ */
+#ifndef ppiOverlap_h
+#define ppiOverlap_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace ppi
+{
+/**
+ * Whether tetrahedra a and b (4 corners each, xyz) overlap: no separating
+ * plane among the 8 face planes and the 36 planes through an edge of each.
+ * Touching (a shared face, edge or corner, a gap of zero) is apart; so is an
+ * overlap thinner than 1e-6 of the pair's extent.
+ */
+bool TetsOverlap(const double a[4][3], const double b[4][3]);
+
+/**
+ * Marks in overlapping (one byte per cell, 1: overlaps some other cell) the
+ * cells whose interiors intersect another's (TetsOverlap), found through a
+ * uniform grid of the cells' bounding boxes, on every core. points: xyz, stride
+ * floats apart; tets: 4 point ids per cell. Returns how many are marked.
+ */
+size_t OverlappingCells(const float* points, size_t stride, const uint32_t* tets, size_t n,
+  std::vector<uint8_t>& overlapping);
+}
+
+#endif
