@@ -1,13 +1,12 @@
 /**
  * @file ppiGLFragmentLists.h
- * @brief Per-pixel lists of shaded fragments (raw GL 4.3 storage buffers:
- * VTK 9.2 has no class for them), where cells overlap: the fragment shader
+ * @brief Per-pixel lists of shaded fragments (raw GL 4.3 storage buffers and
+ * a compute shader: VTK 9.2 has classes for neither), where cells overlap: the fragment shader
  * appends each segment's premultiplied colour with its sort keys, and a
- * full-screen pass (ppiListResolveFS) composites each pixel's list in the
+ * compute pass (ppiListResolveCS) composites each pixel's list in the
  * order of the segments' midpoints along its ray, as the reference does.
  *
- * Heads: two counters (fragments appended, pixels whose lists were longer
- * than the resolve sorts) then one head per pixel: PPI_LIST_END where no
+ * Heads: two counters (fragments appended, one unused) then one head per pixel: PPI_LIST_END where no
  * list is kept, else the last fragment appended (PPI_LIST_MASKED: none yet).
  * Nodes: two uvec4 per fragment (next, cell key, piece key, 0; rgba bits).
  */
@@ -19,6 +18,7 @@
 #include "vtk_glew.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace ppi
@@ -27,15 +27,19 @@ struct GLFragmentLists
 {
   static constexpr uint32_t End = 0xffffffffu;
   static constexpr uint32_t Masked = 0xfffffffeu;
-  static constexpr int Sorted = 128; // the longest list the resolve sorts
   GLuint Heads = 0, Nodes = 0;
   size_t Pixels = 0, Capacity = 0;
   std::vector<uint32_t> Empty; // the heads' start: counters 0, every head End
 
-  static bool Supported()
+  GLuint Resolve = 0; // the compute program
+
+  static bool Supported() { return glewIsSupported("GL_VERSION_4_3") != 0; }
+  /// The most fragments one storage block holds here.
+  static size_t MaximumCapacity()
   {
-    return (glewIsSupported("GL_ARB_shader_storage_buffer_object") && glewIsSupported("GL_ARB_shader_bit_encoding")) ||
-      glewIsSupported("GL_VERSION_4_3") != 0;
+    GLint64 bytes = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
+    return static_cast<size_t>(bytes > 0 ? bytes : 0) / 32;
   }
   /// Heads for width x height pixels, all End, and room for capacity fragments.
   void Prepare(int width, int height, size_t capacity)
@@ -67,10 +71,9 @@ struct GLFragmentLists
     }
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   }
-  /// Binds both buffers to program's blocks ppiListHeads and ppiListNodes.
-  void Bind(vtkShaderProgram* program)
+  /// Binds both buffers to the program's blocks ppiListHeads and ppiListNodes.
+  void Bind(GLuint handle)
   {
-    const GLuint handle = static_cast<GLuint>(program->GetHandle());
     const GLuint heads = glGetProgramResourceIndex(handle, GL_SHADER_STORAGE_BLOCK, "ppiListHeads");
     const GLuint nodes = glGetProgramResourceIndex(handle, GL_SHADER_STORAGE_BLOCK, "ppiListNodes");
     if (heads != GL_INVALID_INDEX)
@@ -89,7 +92,7 @@ struct GLFragmentLists
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, 0);
   }
-  /// The two counters (fragments appended, pixels beyond Sorted), after the passes so far.
+  /// The two counters (fragments appended, unused), after the passes so far.
   void Counts(uint32_t counts[2])
   {
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -98,12 +101,64 @@ struct GLFragmentLists
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   }
   size_t Bytes() const { return 4 * (this->Pixels + 2) + 32 * this->Capacity; }
+  /// Composites the lists over image (RGBA32F, width x height): the compute
+  /// program built from source on first use. False where it does not build (log: why).
+  bool Composite(const std::string& source, GLuint image, int width, int height, std::string& log)
+  {
+    if (!this->Resolve)
+    {
+      const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
+      const char* text = source.c_str();
+      glShaderSource(shader, 1, &text, nullptr);
+      glCompileShader(shader);
+      GLint ok = 0;
+      glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+      const GLuint program = glCreateProgram();
+      if (ok)
+      {
+        glAttachShader(program, shader);
+        glLinkProgram(program);
+        glGetProgramiv(program, GL_LINK_STATUS, &ok);
+      }
+      char info[2048] = "";
+      glGetShaderInfoLog(shader, sizeof(info), nullptr, info);
+      log = info;
+      glGetProgramInfoLog(program, sizeof(info), nullptr, info);
+      log += info;
+      glDeleteShader(shader);
+      if (!ok)
+      {
+        glDeleteProgram(program);
+        return false;
+      }
+      this->Resolve = program;
+    }
+    glUseProgram(this->Resolve);
+    this->Bind(this->Resolve);
+    glUniform1i(glGetUniformLocation(this->Resolve, "listWidth"), width);
+    glUniform1i(glGetUniformLocation(this->Resolve, "listHeight"), height);
+    glUniform1i(glGetUniformLocation(this->Resolve, "volumeImage"), 0);
+    glBindImageTexture(0, image, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    glDispatchCompute(static_cast<GLuint>((width + 7) / 8), static_cast<GLuint>((height + 7) / 8), 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+      GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    this->Unbind();
+    glUseProgram(0);
+    return true;
+  }
   void Release()
   {
     if (this->Heads)
     {
       glDeleteBuffers(1, &this->Heads);
       glDeleteBuffers(1, &this->Nodes);
+    }
+    if (this->Resolve)
+    {
+      glDeleteProgram(this->Resolve);
+      this->Resolve = 0;
     }
     this->Heads = this->Nodes = 0;
     this->Pixels = this->Capacity = 0;

@@ -167,8 +167,8 @@ public:
   vtkBooleanMacro(PerPixelOverlaps, bool);
   /// Cells found to overlap another (0: none, or not searched: no inverted cells, another order).
   vtkGetMacro(LastRenderOverlappingCells, vtkIdType);
-  /// Fragments the last render sorted per pixel (0: none), and pixels whose lists were too long
-  /// to sort (more than 128 fragments: the rest left out; 0 expected).
+  /// Fragments the last render sorted per pixel (0: none), and those of them left out (more
+  /// than one storage block holds, warned once; 0 expected).
   vtkGetMacro(LastRenderListFragments, vtkIdType);
   vtkGetMacro(LastRenderListOverflow, vtkIdType);
   ///@}

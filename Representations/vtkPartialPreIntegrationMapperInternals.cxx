@@ -26,7 +26,7 @@
 #include "vtk_glew.h"
 
 #include "ppiCompositeFS.h"
-#include "ppiListResolveFS.h"
+#include "ppiListResolveCS.h"
 #include "ppiPeelCompositeFS.h"
 #include "ppiTetraFS.h"
 #include "ppiTetraGS.h"
@@ -280,8 +280,7 @@ std::string ListDefines()
           << "#extension GL_ARB_shader_bit_encoding : require\n"
           << "#define PPI_LISTS\n"
           << "#define PPI_LIST_END " << ppi::GLFragmentLists::End << "u\n"
-          << "#define PPI_LIST_MASKED " << ppi::GLFragmentLists::Masked << "u\n"
-          << "#define PPI_LIST_SORTED " << ppi::GLFragmentLists::Sorted << "\n";
+          << "#define PPI_LIST_MASKED " << ppi::GLFragmentLists::Masked << "u\n";
   return defines.str();
 }
 
@@ -594,7 +593,7 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
       for (int attempt = 0; attempt < 2; ++attempt)
       {
         this->Lists.Prepare(width, height, this->ListCapacity);
-        this->Lists.Bind(prog);
+        this->Lists.Bind(static_cast<GLuint>(prog->GetHandle()));
         prog->SetUniformi("listWidth", width);
         prog->SetUniformi("listCapacity", static_cast<int>(this->Lists.Capacity));
         prog->SetUniformi("listPass", 0);
@@ -605,20 +604,27 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
         uint32_t counts[2];
         this->Lists.Counts(counts);
         self->LastRenderListFragments = counts[0];
-        if (counts[0] <= this->Lists.Capacity)
+        const size_t most = ppi::GLFragmentLists::MaximumCapacity();
+        if (counts[0] <= this->Lists.Capacity || this->Lists.Capacity >= most)
         {
           break;
         }
-        this->ListCapacity = counts[0] + counts[0] / 4;
+        this->ListCapacity = std::min(most, static_cast<size_t>(counts[0]) + counts[0] / 4);
         ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
       }
       this->Lists.Unbind();
-      this->VAO->Release();
-      this->ResolveLists(win);
-      this->VAO->Bind();
-      uint32_t counts[2];
-      this->Lists.Counts(counts);
-      self->LastRenderListOverflow = counts[1];
+      this->ResolveLists(self, win, width, height);
+      // fragments that did not fit (more than one storage block holds here)
+      const vtkIdType room = static_cast<vtkIdType>(this->Lists.Capacity);
+      self->LastRenderListOverflow = std::max<vtkIdType>(0, self->LastRenderListFragments - room);
+      if (self->LastRenderListOverflow > 0 && !this->WarnedListOverflow)
+      {
+        vtkWarningWithObjectMacro(self, "Where cells overlap, "
+            << self->LastRenderListOverflow << " of " << self->LastRenderListFragments
+            << " fragments did not fit the per-pixel lists (a storage block holds " << room
+            << "): they are left out");
+        this->WarnedListOverflow = true;
+      }
     }
     else
     {
@@ -654,28 +660,21 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
   ostate->PopFramebufferBindings();
 }
 
-// The per-pixel lists composited over the volume image (bound, blending "over").
-void vtkPartialPreIntegrationMapper::Internals::ResolveLists(vtkOpenGLRenderWindow* win)
+// The per-pixel lists composited over the volume image (a compute pass:
+// the shader cache's program is released around it and bound again after).
+void vtkPartialPreIntegrationMapper::Internals::ResolveLists(
+  Mapper* self, vtkOpenGLRenderWindow* win, int width, int height)
 {
-  if (!this->ListResolve)
+  std::string cs = ppiListResolveCS;
+  vtkShaderProgram::Substitute(cs, "//PPI::Defines", "#version 430 core\n" + ListDefines());
+  win->GetShaderCache()->ReleaseCurrentShader();
+  std::string log;
+  const GLuint image =
+    static_cast<GLuint>(this->Framebuffer->GetColorAttachmentAsTextureObject(0)->GetHandle());
+  if (!this->Lists.Composite(cs, image, width, height, log))
   {
-    std::string fs = ppiListResolveFS;
-    vtkShaderProgram::Substitute(fs, "//PPI::Defines", ListDefines());
-    this->ListResolve.reset(new vtkOpenGLQuadHelper(win, nullptr, fs.c_str(), ""));
+    vtkErrorWithObjectMacro(self, "Could not build the per-pixel lists' shader: " << log);
   }
-  else
-  {
-    win->GetShaderCache()->ReadyShaderProgram(this->ListResolve->Program);
-  }
-  if (!this->ListResolve->Program)
-  {
-    return;
-  }
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  this->Lists.Bind(this->ListResolve->Program);
-  this->ListResolve->Program->SetUniformi("listWidth", this->FramebufferSize[0]);
-  this->ListResolve->Render();
-  this->Lists.Unbind();
   win->GetShaderCache()->ReadyShaderProgram(this->Program);
 }
 
@@ -807,7 +806,6 @@ void vtkPartialPreIntegrationMapper::Internals::Release(vtkWindow* win)
   this->PeelFramebufferSize[0] = this->PeelFramebufferSize[1] = 0;
   this->VAO->ReleaseGraphicsResources();
   this->Composite.reset();
-  this->ListResolve.reset();
   for (std::unique_ptr<vtkOpenGLQuadHelper>& helper : this->PeelComposite)
   {
     helper.reset();

@@ -135,7 +135,7 @@ public:
   bool ReadyProgram(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame);
   void CopyOpaqueDepth(vtkOpenGLRenderWindow* win, const Frame& frame);
   void DrawCells(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame, Profile& profile);
-  void ResolveLists(vtkOpenGLRenderWindow* win);
+  void ResolveLists(Mapper* self, vtkOpenGLRenderWindow* win, int width, int height);
   void CompositeImage(vtkOpenGLRenderWindow* win, const Frame& frame);
   void CompositePeel(vtkOpenGLRenderWindow* win, const Frame& frame);
   void RecordFrame(Mapper* self, const Frame& frame);
@@ -217,7 +217,6 @@ public:
 
   ppi::GLFragmentLists Lists;
   size_t ListCapacity = 1 << 20;
-  std::unique_ptr<vtkOpenGLQuadHelper> ListResolve;
   ppi::GLTextureBuffer OverlapPieceTB, PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB,
     NodeSurfaceTB, PointValueTB, OpacityPositionTB, OpacityValueTB;
   std::vector<float> NodePositions, NodeValues;       // the key nodes (and iso values), as uploaded
@@ -229,6 +228,7 @@ public:
   int DepthSize[2] = { 0, 0 };
   bool WarnedMultisample = false;
   bool WarnedTranslucentGeometry = false; // translucent geometry drawn unordered, warned
+  bool WarnedListOverflow = false;        // per-pixel lists too long, warned
   bool WarnedPeelBlending = false;        // layers beyond the peels alpha-blended, warned
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   int FramebufferSize[2] = { 0, 0 };

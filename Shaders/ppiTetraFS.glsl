@@ -65,7 +65,7 @@ flat in vec4 cellValue;
 layout(std430) buffer ppiListHeads
 {
   uint listCount;
-  uint listOverflow;
+  uint listUnused;
   uint heads[];
 };
 layout(std430) buffer ppiListNodes

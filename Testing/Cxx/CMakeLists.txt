@@ -24,6 +24,12 @@ target_compile_options(TestParallelPasses PRIVATE ${ppi_warnings})
 add_test(NAME TestParallelPasses COMMAND TestParallelPasses)
 set_tests_properties(TestParallelPasses PROPERTIES LABELS "core")
 
+add_executable(TestOverlap TestOverlap.cxx)
+target_link_libraries(TestOverlap PRIVATE PPICore)
+target_compile_options(TestOverlap PRIVATE ${ppi_warnings})
+add_test(NAME TestOverlap COMMAND TestOverlap)
+set_tests_properties(TestOverlap PROPERTIES LABELS "core")
+
 # Rendering tests: one driver, one ctest each (need an OpenGL context: xvfb-run).
 set(ppi_render_tests
   TestSingleTetrahedron.cxx

@@ -1,0 +1,80 @@
+//PPI::Defines
+// Composites each pixel's list of fragments (ppiGLFragmentLists: the pixels
+// where cells overlap) over the volume image: the segments in the order of
+// their cells' midpoints along the ray (pieces of one cell by their own),
+// as the reference (ppi::RenderExact) composites every ray. Premultiplied
+// image ("over"); pixels without a list are left alone. A compute shader, one
+// invocation per pixel: drawn as a quad (or a clipped triangle) the pixels
+// along the primitives' shared edge came out wrong on llvmpipe, where the sort
+// below writes to the lists.
+layout(std430) buffer ppiListHeads
+{
+  uint listCount;
+  uint listUnused;
+  uint heads[];
+};
+layout(std430) buffer ppiListNodes
+{
+  uvec4 listNodes[];
+};
+uniform int listWidth;
+uniform int listHeight;
+layout(rgba32f) uniform image2D volumeImage;
+layout(local_size_x = 8, local_size_y = 8) in;
+void main()
+{
+  ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
+  if (xy.x >= listWidth || xy.y >= listHeight)
+  {
+    return;
+  }
+  uint pixel = uint(xy.y) * uint(listWidth) + uint(xy.x);
+  uint head = heads[pixel];
+  if (head >= PPI_LIST_MASKED)
+  {
+    return;
+  }
+  // the pixel's list sorted in place, farthest first (insertion into a
+  // second list: the lists come nearest first, as the cells were drawn, so an
+  // insertion is short), in the total order (cell key, piece key, node)
+  uint sorted = PPI_LIST_END;
+  for (uint i = head; i < PPI_LIST_MASKED;)
+  {
+    uvec4 h = listNodes[2u * i];
+    float k = uintBitsToFloat(h.y);
+    float pk = uintBitsToFloat(h.z);
+    uint previous = PPI_LIST_END;
+    uint at = sorted;
+    while (at != PPI_LIST_END)
+    {
+      uvec4 a = listNodes[2u * at];
+      float ak = uintBitsToFloat(a.y);
+      float apk = uintBitsToFloat(a.z);
+      if (ak < k || (ak == k && (apk < pk || (apk == pk && at < i))))
+      {
+        break; // at is nearer than i: i goes before it
+      }
+      previous = at;
+      at = a.x;
+    }
+    listNodes[2u * i].x = at;
+    if (previous == PPI_LIST_END)
+    {
+      sorted = i;
+    }
+    else
+    {
+      listNodes[2u * previous].x = i;
+    }
+    i = h.x;
+  }
+  // composited back to front
+  vec4 result = vec4(0.0);
+  for (uint i = sorted; i != PPI_LIST_END; i = listNodes[2u * i].x)
+  {
+    vec4 c = uintBitsToFloat(listNodes[2u * i + 1u]);
+    result = c + (1.0 - c.a) * result;
+  }
+  vec4 image = imageLoad(volumeImage, xy);
+  imageStore(volumeImage, xy, result + (1.0 - result.a) * image);
+}
