@@ -35,6 +35,7 @@ void vtkPartialPreIntegrationMapper::PrintSelf(ostream& os, vtkIndent indent)
   const char* conventions[] = { "Linear", "Logarithmic" };
   os << indent << "IntegrationMode: " << modes[this->IntegrationMode] << "\n";
   os << indent << "SplitAtTransferFunctionNodes: " << this->SplitAtTransferFunctionNodes << "\n";
+  os << indent << "PerPixelOverlaps: " << this->PerPixelOverlaps << "\n";
   os << indent << "MaximumPiecesPerCell: " << this->MaximumPiecesPerCell << "\n";
   os << indent << "DepthSortMode: " << sorts[this->DepthSortMode] << "\n";
   os << indent << "AttenuationConvention: " << conventions[this->AttenuationConvention] << "\n";
