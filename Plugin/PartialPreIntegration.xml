@@ -117,6 +117,18 @@
         distance (exact for Delaunay meshes). Cell Centre: the distance of each
         cell's centre, as ParaView's Projected Tetra.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PerPixelOverlaps"
+                         label="Per-Pixel Overlaps"
+                         command="SetPerPixelOverlaps"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Where cells overlap (a deformed mesh with inverted
+        cells), composite the pixels they cover per pixel, in the order of the
+        segments' midpoints along each ray (exact; memory for the fragments
+        there). Topological order only; off: the order alone.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ImageSampleDistance"
                             label="Image Sample Distance"
                             command="SetImageSampleDistance"
@@ -282,6 +294,7 @@
             <Property name="SplitAtTransferFunctionNodes" />
             <Property name="AttenuationConvention" />
             <Property name="DepthSortMode" />
+            <Property name="PerPixelOverlaps" />
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" />
             <Property name="VolumeLOD" />
@@ -321,6 +334,7 @@
             <Property name="SplitAtTransferFunctionNodes" />
             <Property name="AttenuationConvention" />
             <Property name="DepthSortMode" />
+            <Property name="PerPixelOverlaps" />
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" />
             <Property name="VolumeLOD" />

@@ -105,6 +105,9 @@ bool vtkPartialPreIntegrationMapper::Internals::UpdateMesh(
   this->Spheres.clear();
   this->Planes.clear();
   this->Neighbors.clear();
+  this->Overlapping.clear();
+  this->OverlapCount = 0;
+  this->OverlapSearched = false;
   this->CellIds.clear();
   const vtkIdType nc = input->GetNumberOfCells();
   vtkIdType npts;
@@ -557,9 +560,10 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
   const double* dir = frame.DirMC;
   const bool perspective = frame.Perspective;
   const size_t ncells = this->Tets.size() / 4;
-  const std::array<double, 10> orderKey = { eye[0], eye[1], eye[2], dir[0], dir[1], dir[2],
+  const std::array<double, 11> orderKey = { eye[0], eye[1], eye[2], dir[0], dir[1], dir[2],
     static_cast<double>(perspective), static_cast<double>(self->DepthSortMode),
-    static_cast<double>(this->GeometryTime), static_cast<double>(self->GeometryUploadCount) };
+    static_cast<double>(this->GeometryTime), static_cast<double>(self->GeometryUploadCount),
+    static_cast<double>(self->PerPixelOverlaps) };
   if (orderKey == this->OrderKey && this->Order.size() == ncells)
   {
     return;
@@ -571,7 +575,11 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
       ppi::TetNeighbors(this->Tets.data(), ncells, this->Neighbors, this->Planes.data());
       this->Sorter.SetMesh(this->Points.data(), 4, this->Tets.data(), this->Spheres.data(),
         this->Neighbors.data(), ncells);
-      // a mesh with inverted cells: which cells overlap (the pixels they cover go per pixel)
+      this->OverlapSearched = false;
+    }
+    // a mesh with inverted cells: which cells overlap (the pixels they cover go per pixel)
+    if (self->PerPixelOverlaps && !this->OverlapSearched)
+    {
       this->Overlapping.clear();
       this->OverlapCount = 0;
       if (std::any_of(this->Neighbors.begin(), this->Neighbors.end(), [](int32_t m) { return m <= -2; }))
@@ -579,6 +587,7 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
         this->OverlapCount =
           ppi::OverlappingCells(this->Points.data(), 4, this->Tets.data(), ncells, this->Overlapping);
       }
+      this->OverlapSearched = true;
     }
     self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Points.data(),
       this->Tets.data(), this->Planes.data(), this->Neighbors.data(), this->Centroids.data(),
@@ -703,11 +712,11 @@ size_t vtkPartialPreIntegrationMapper::Internals::CPUMemoryBytes() const
     bytes += 4 * v->capacity();
   }
   for (const std::vector<uint32_t>* v : { &this->Tets, &this->PowerOrder, &this->Order,
-         &this->CellNodes, &this->Pieces, &this->PointNodes })
+         &this->CellNodes, &this->Pieces, &this->PointNodes, &this->OverlapPieces })
   {
     bytes += 4 * v->capacity();
   }
-  bytes += 4 * this->Neighbors.capacity() + 8 * this->Spheres.capacity() +
+  bytes += 4 * this->Neighbors.capacity() + this->Overlapping.capacity() + 8 * this->Spheres.capacity() +
     8 * this->ScalarPlanes.capacity() + sizeof(vtkIdType) * this->CellIds.capacity();
   return bytes;
 }

@@ -819,6 +819,6 @@ void vtkPartialPreIntegrationMapper::Internals::Release(vtkWindow* win)
   this->Convention = -1;
   this->PsiTextureSize = 0;
   this->Context = nullptr;
-  this->OrderKey = NoKey<10>();
+  this->OrderKey = NoKey<11>();
   this->PiecesKey = NoKey<2>();
 }

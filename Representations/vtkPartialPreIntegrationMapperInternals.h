@@ -163,10 +163,11 @@ public:
   // TOPOLOGICAL), and their pieces: the pixels they cover are composited per pixel
   std::vector<uint8_t> Overlapping;
   size_t OverlapCount = 0;
+  bool OverlapSearched = false; // since the mesh changed (the search waits for PerPixelOverlaps)
   std::vector<uint32_t> OverlapPieces;
   // what Order and Pieces were made for: reused while the view and the data stay the same
   // (NaN: nothing made yet; NaN never compares equal, no allocation per frame)
-  std::array<double, 10> OrderKey = NoKey<10>();
+  std::array<double, 11> OrderKey = NoKey<11>();
   std::array<double, 2> PiecesKey = NoKey<2>();
   ppi::DepthSorter Sorter;
   vtkNew<vtkDataSetTriangleFilter> Tetrahedralize; // for inputs with other cells

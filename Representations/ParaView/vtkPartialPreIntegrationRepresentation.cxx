@@ -60,6 +60,7 @@ vtkStandardNewMacro(vtkPartialPreIntegrationRepresentation);
 vtkPPIForwardSettingMacro(IntegrationMode, int) vtkPPIForwardSettingMacro(PsiTableSize, int)
   vtkPPIForwardSettingMacro(SplitAtTransferFunctionNodes, bool) vtkPPIForwardSettingMacro(
     AttenuationConvention, int) vtkPPIForwardSettingMacro(DepthSortMode, int)
+      vtkPPIForwardSettingMacro(PerPixelOverlaps, bool)
     vtkPPIForwardSettingMacro(ImageSampleDistance, double) vtkPPIForwardSettingMacro(
       InteractiveImageSampleDistance, double) vtkPPIForwardSettingMacro(IsosurfacesInVolume, bool)
       vtkPPIForwardSettingMacro(IsosurfaceOpacity, double) vtkPPIForwardSettingMacro(BlendMode, int)

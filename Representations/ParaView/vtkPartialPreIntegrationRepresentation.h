@@ -71,6 +71,8 @@ public:
   int GetAttenuationConvention();
   void SetDepthSortMode(int mode);
   int GetDepthSortMode();
+  void SetPerPixelOverlaps(bool on);
+  bool GetPerPixelOverlaps();
   void SetImageSampleDistance(double distance);
   double GetImageSampleDistance();
   void SetInteractiveImageSampleDistance(double distance);
