@@ -101,9 +101,12 @@ struct GLFragmentLists
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   }
   size_t Bytes() const { return 4 * (this->Pixels + 2) + 32 * this->Capacity; }
-  /// Composites the lists over image (RGBA32F, width x height): the compute
-  /// program built from source on first use. False where it does not build (log: why).
-  bool Composite(const std::string& source, GLuint image, int width, int height, std::string& log)
+  /// The compute program (built from source on first use) over width x
+  /// height: stage 0 writes the mask of the pixels keeping a list into mask
+  /// (R8), stage 1 composites the lists over image (RGBA32F). False where it
+  /// does not build (log: why).
+  bool Dispatch(int stage, const std::string& source, GLuint image, GLuint mask, int width,
+    int height, std::string& log)
   {
     if (!this->Resolve)
     {
@@ -137,13 +140,17 @@ struct GLFragmentLists
     this->Bind(this->Resolve);
     glUniform1i(glGetUniformLocation(this->Resolve, "listWidth"), width);
     glUniform1i(glGetUniformLocation(this->Resolve, "listHeight"), height);
+    glUniform1i(glGetUniformLocation(this->Resolve, "listStage"), stage);
     glUniform1i(glGetUniformLocation(this->Resolve, "volumeImage"), 0);
+    glUniform1i(glGetUniformLocation(this->Resolve, "maskImage"), 1);
     glBindImageTexture(0, image, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    glBindImageTexture(1, mask, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     glDispatchCompute(static_cast<GLuint>((width + 7) / 8), static_cast<GLuint>((height + 7) / 8), 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
       GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8);
     this->Unbind();
     glUseProgram(0);
     return true;

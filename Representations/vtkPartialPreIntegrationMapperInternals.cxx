@@ -590,17 +590,32 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
       // overlapping cells: mark the pixels they cover (pass 0), then draw
       // every piece, the fragments on marked pixels into the lists (pass 1);
       // lists that overflowed are drawn again with room for them all
+      if (this->ListMask->GetHandle() == 0 ||
+        this->ListMask->GetWidth() != static_cast<unsigned int>(width) ||
+        this->ListMask->GetHeight() != static_cast<unsigned int>(height))
+      {
+        this->ListMask->SetContext(win);
+        this->ListMask->SetMinificationFilter(vtkTextureObject::Nearest);
+        this->ListMask->SetMagnificationFilter(vtkTextureObject::Nearest);
+        this->ListMask->Allocate2D(width, height, 1, VTK_UNSIGNED_CHAR);
+      }
       for (int attempt = 0; attempt < 2; ++attempt)
       {
-        this->Lists.Prepare(width, height, this->ListCapacity);
+        // room for a fragment a pixel at first, then for what the last frame needed
+        this->Lists.Prepare(
+          width, height, std::max(this->ListCapacity, static_cast<size_t>(width) * height));
         this->Lists.Bind(static_cast<GLuint>(prog->GetHandle()));
         prog->SetUniformi("listWidth", width);
         prog->SetUniformi("listCapacity", static_cast<int>(this->Lists.Capacity));
         prog->SetUniformi("listPass", 0);
         draw(this->OverlapPieceTB, this->OverlapPieces.size());
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        this->ListPass(self, win, 0, width, height);
+        this->Lists.Bind(static_cast<GLuint>(prog->GetHandle()));
         prog->SetUniformi("listPass", 1);
+        this->ListMask->Activate();
+        prog->SetUniformi("listMask", this->ListMask->GetTextureUnit());
         draw(this->PieceTB, this->Pieces.size());
+        this->ListMask->Deactivate();
         uint32_t counts[2];
         this->Lists.Counts(counts);
         self->LastRenderListFragments = counts[0];
@@ -613,7 +628,7 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
         ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
       }
       this->Lists.Unbind();
-      this->ResolveLists(self, win, width, height);
+      this->ListPass(self, win, 1, width, height);
       // fragments that did not fit (more than one storage block holds here)
       const vtkIdType room = static_cast<vtkIdType>(this->Lists.Capacity);
       self->LastRenderListOverflow = std::max<vtkIdType>(0, self->LastRenderListFragments - room);
@@ -629,6 +644,12 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
     else
     {
       draw(this->PieceTB, this->Pieces.size());
+      if (this->Lists.Heads) // no longer needed: their memory back
+      {
+        this->Lists.Release();
+        this->ListMask->ReleaseGraphicsResources(win);
+        this->ListCapacity = 0;
+      }
     }
     this->VAO->Release();
     if (!depthClamp)
@@ -660,10 +681,11 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
   ostate->PopFramebufferBindings();
 }
 
-// The per-pixel lists composited over the volume image (a compute pass:
-// the shader cache's program is released around it and bound again after).
-void vtkPartialPreIntegrationMapper::Internals::ResolveLists(
-  Mapper* self, vtkOpenGLRenderWindow* win, int width, int height)
+// A compute pass over the lists (ppiListResolveCS; the shader cache's
+// program is released around it and bound again after): stage 0 the mask of
+// the pixels that keep a list, stage 1 the lists composited over the volume image.
+void vtkPartialPreIntegrationMapper::Internals::ListPass(
+  Mapper* self, vtkOpenGLRenderWindow* win, int stage, int width, int height)
 {
   std::string cs = ppiListResolveCS;
   vtkShaderProgram::Substitute(cs, "//PPI::Defines", "#version 430 core\n" + ListDefines());
@@ -671,7 +693,8 @@ void vtkPartialPreIntegrationMapper::Internals::ResolveLists(
   std::string log;
   const GLuint image =
     static_cast<GLuint>(this->Framebuffer->GetColorAttachmentAsTextureObject(0)->GetHandle());
-  if (!this->Lists.Composite(cs, image, width, height, log))
+  if (!this->Lists.Dispatch(stage, cs, image, static_cast<GLuint>(this->ListMask->GetHandle()),
+        width, height, log))
   {
     vtkErrorWithObjectMacro(self, "Could not build the per-pixel lists' shader: " << log);
   }
@@ -790,6 +813,7 @@ void vtkPartialPreIntegrationMapper::Internals::Release(vtkWindow* win)
     this->PieceTB.Release();
     this->OverlapPieceTB.Release();
     this->Lists.Release();
+    this->ListMask->ReleaseGraphicsResources(win);
     this->CellScalarTB.Release();
     this->NodePositionTB.Release();
     this->NodeValueTB.Release();

@@ -135,7 +135,7 @@ public:
   bool ReadyProgram(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame);
   void CopyOpaqueDepth(vtkOpenGLRenderWindow* win, const Frame& frame);
   void DrawCells(Mapper* self, vtkOpenGLRenderWindow* win, const Frame& frame, Profile& profile);
-  void ResolveLists(Mapper* self, vtkOpenGLRenderWindow* win, int width, int height);
+  void ListPass(Mapper* self, vtkOpenGLRenderWindow* win, int stage, int width, int height);
   void CompositeImage(vtkOpenGLRenderWindow* win, const Frame& frame);
   void CompositePeel(vtkOpenGLRenderWindow* win, const Frame& frame);
   void RecordFrame(Mapper* self, const Frame& frame);
@@ -217,7 +217,8 @@ public:
   std::vector<ppi::Light> Lights; // this frame's, view coordinates
 
   ppi::GLFragmentLists Lists;
-  size_t ListCapacity = 1 << 20;
+  vtkNew<vtkTextureObject> ListMask; // 1 where a pixel keeps a list (R8, the volume image's size)
+  size_t ListCapacity = 0; // fragments the lists were last grown to hold
   ppi::GLTextureBuffer OverlapPieceTB, PointTB, TetTB, PieceTB, CellScalarTB, NodePositionTB, NodeValueTB,
     NodeSurfaceTB, PointValueTB, OpacityPositionTB, OpacityValueTB;
   std::vector<float> NodePositions, NodeValues;       // the key nodes (and iso values), as uploaded

@@ -1,5 +1,7 @@
 //PPI::Defines
-// Composites each pixel's list of fragments (ppiGLFragmentLists: the pixels
+// Stage 0 writes the mask of the pixels that keep a list (the mask pass
+// marked them in the heads) into a texture, which the list pass reads: a
+// texture fetch per fragment, not a storage-buffer read. Stage 1 composites each pixel's list of fragments (ppiGLFragmentLists: the pixels
 // where cells overlap) over the volume image: the segments in the order of
 // their cells' midpoints along the ray (pieces of one cell by their own),
 // as the reference (ppi::RenderExact) composites every ray. Premultiplied
@@ -19,7 +21,9 @@ layout(std430) buffer ppiListNodes
 };
 uniform int listWidth;
 uniform int listHeight;
-layout(rgba32f) uniform image2D volumeImage;
+uniform int listStage;                          // 0: the mask from the heads, 1: composite
+layout(rgba32f) uniform image2D volumeImage;    // stage 1
+layout(r8) uniform writeonly image2D maskImage; // stage 0: 1 where a pixel keeps a list
 layout(local_size_x = 8, local_size_y = 8) in;
 void main()
 {
@@ -30,6 +34,11 @@ void main()
   }
   uint pixel = uint(xy.y) * uint(listWidth) + uint(xy.x);
   uint head = heads[pixel];
+  if (listStage == 0)
+  {
+    imageStore(maskImage, xy, vec4(head != PPI_LIST_END ? 1.0 : 0.0));
+    return;
+  }
   if (head >= PPI_LIST_MASKED)
   {
     return;

@@ -30,8 +30,10 @@
 //                      PPI_SHADE) where its segment meets it
 //   PPI_SURFACES_ONLY  ... and nothing else (ISOSURFACE_BLEND)
 //   PPI_LISTS          cells overlap (ppiGLFragmentLists): listPass 0 marks
-//                      the pixels the overlapping cells cover; in pass 1 a
-//                      fragment on a marked pixel goes to the pixel's list
+//                      the pixels the overlapping cells cover (then copied to
+//                      the texture listMask: a storage-buffer read in every
+//                      fragment cost llvmpipe 40-80 % of the draw); in pass 1
+//                      a fragment on a marked pixel goes to the pixel's list
 //                      with its sort keys (the depths of its cell's segment's
 //                      midpoint and of its own), not to the image
 //   PPI_TWO_SCALARS    dependent components, 2: colour from the scalar through
@@ -73,6 +75,7 @@ layout(std430) buffer ppiListNodes
   uvec4 listNodes[];
 };
 uniform int listPass;
+uniform sampler2D listMask; // 1 where the pixel keeps a list (pass 1)
 uniform int listWidth;
 uniform int listCapacity;
 #endif
@@ -304,7 +307,7 @@ void main()
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  bool listed = heads[listPixel] != PPI_LIST_END;
+  bool listed = texelFetch(listMask, ivec2(gl_FragCoord.xy), 0).r > 0.5;
 #endif
 #ifdef PPI_PERSPECTIVE
   d = positionVC - eyeVC;
