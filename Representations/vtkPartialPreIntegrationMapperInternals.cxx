@@ -599,6 +599,11 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
         this->ListMask->SetMagnificationFilter(vtkTextureObject::Nearest);
         this->ListMask->Allocate2D(width, height, 1, VTK_UNSIGNED_CHAR);
       }
+      // the mask's unit held through both passes and both attempts: a unit
+      // freed between draws would be taken by a buffer texture while the
+      // program's sampler still names it (two sampler types on one unit: the draw fails)
+      this->ListMask->Activate();
+      prog->SetUniformi("listMask", this->ListMask->GetTextureUnit());
       for (int attempt = 0; attempt < 2; ++attempt)
       {
         // room for a fragment a pixel at first, then for what the last frame needed
@@ -612,10 +617,7 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
         this->ListPass(self, win, 0, width, height);
         this->Lists.Bind(static_cast<GLuint>(prog->GetHandle()));
         prog->SetUniformi("listPass", 1);
-        this->ListMask->Activate();
-        prog->SetUniformi("listMask", this->ListMask->GetTextureUnit());
         draw(this->PieceTB, this->Pieces.size());
-        this->ListMask->Deactivate();
         uint32_t counts[2];
         this->Lists.Counts(counts);
         self->LastRenderListFragments = counts[0];
@@ -629,6 +631,7 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
       }
       this->Lists.Unbind();
       this->ListPass(self, win, 1, width, height);
+      this->ListMask->Deactivate();
       // fragments that did not fit (more than one storage block holds here)
       const vtkIdType room = static_cast<vtkIdType>(this->Lists.Capacity);
       self->LastRenderListOverflow = std::max<vtkIdType>(0, self->LastRenderListFragments - room);
