@@ -107,13 +107,90 @@ bool TetsOverlap(const double a[4][3], const double b[4][3])
 }
 
 size_t OverlappingCells(const float* points, size_t stride, const uint32_t* tets, size_t n,
-  std::vector<uint8_t>& overlapping)
+  std::vector<uint8_t>& overlapping, const float* planes)
 {
+  // b's corners all outside (or on) one of a's faces
+  auto outsideFace = [&](size_t a, size_t b)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const float* h = planes + 16 * a + 4 * k;
+      bool outside = true;
+      for (int j = 0; j < 4 && outside; ++j)
+      {
+        const float* p = points + stride * tets[4 * b + j];
+        outside = h[0] * p[0] + h[1] * p[1] + h[2] * p[2] + h[3] <= 1e-5f;
+      }
+      if (outside)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   overlapping.assign(n, 0);
   if (n < 2)
   {
     return 0;
   }
+  // the corners of inverted (or flat) cells: those of the orientation fewer cells have
+  std::vector<int8_t> sign(n);
+  size_t positive = 0, negative = 0;
+  for (size_t c = 0; c < n; ++c)
+  {
+    double e[3][3];
+    const float* p0 = points + stride * tets[4 * c];
+    for (int j = 0; j < 3; ++j)
+    {
+      const float* p = points + stride * tets[4 * c + j + 1];
+      for (int k = 0; k < 3; ++k)
+      {
+        e[j][k] = static_cast<double>(p[k]) - p0[k];
+      }
+    }
+    double cross[3];
+    Cross(e[0], e[1], cross);
+    const double volume = Dot(cross, e[2]);
+    sign[c] = volume > 0 ? 1 : (volume < 0 ? -1 : 0);
+    positive += volume > 0;
+    negative += volume < 0;
+  }
+  const int8_t majority = positive >= negative ? 1 : -1;
+  std::vector<uint8_t> suspect(0);
+  for (size_t c = 0; c < n; ++c)
+  {
+    if (sign[c] != majority)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        const size_t p = tets[4 * c + j];
+        if (p >= suspect.size())
+        {
+          suspect.resize(p + 1, 0);
+        }
+        suspect[p] = 1;
+      }
+    }
+  }
+  auto shareSoundCorner = [&](size_t a, size_t b)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const uint32_t p = tets[4 * a + i];
+      if (p < suspect.size() && suspect[p])
+      {
+        continue;
+      }
+      for (int j = 0; j < 4; ++j)
+      {
+        if (tets[4 * b + j] == p)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
   // each cell's bounding box, and a grid of about one bin per cell
   std::vector<float> boxes(6 * n);
   float lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 };
@@ -139,13 +216,26 @@ size_t OverlappingCells(const float* points, size_t stride, const uint32_t* tets
       hi[k] = c == 0 ? box[k + 3] : std::max(hi[k], box[k + 3]);
     }
   }
-  const double side = std::max({ static_cast<double>(hi[0] - lo[0]),
-    static_cast<double>(hi[1] - lo[1]), static_cast<double>(hi[2] - lo[2]), 1e-30 });
-  int dims[3];
-  const double per = std::cbrt(static_cast<double>(n)) / side;
-  for (int k = 0; k < 3; ++k)
+  // bins twice the cells' mean extent (measured best on a jittered grid:
+  // 1.6 us a cell against 3.5 with bins of the cells' size), at most 4 per cell
+  double mean = 0;
+  for (size_t c = 0; c < n; ++c)
   {
-    dims[k] = std::max(1, std::min(1024, static_cast<int>(std::ceil((hi[k] - lo[k]) * per))));
+    const float* box = &boxes[6 * c];
+    mean += std::max({ box[3] - box[0], box[4] - box[1], box[5] - box[2] });
+  }
+  double binSide = std::max(2.0 * mean / n, 1e-30);
+  int dims[3];
+  for (int grow = 0; grow < 64; ++grow, binSide *= 1.25)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      dims[k] = std::max(1, std::min(1024, static_cast<int>(std::ceil((hi[k] - lo[k]) / binSide))));
+    }
+    if (static_cast<double>(dims[0]) * dims[1] * dims[2] <= 4.0 * n)
+    {
+      break;
+    }
   }
   auto bin = [&](float x, int k)
   {
@@ -202,9 +292,11 @@ size_t OverlappingCells(const float* points, size_t stride, const uint32_t* tets
   {
     m.store(0, std::memory_order_relaxed);
   }
-  ParallelFor(n, 2048, [&](size_t, size_t begin, size_t end)
+  // candidates once per cell: a stamp per cell and thread block (the last cell that saw it)
+  ParallelFor(n, std::max<size_t>(2048, n / (4 * MaxThreads())), [&](size_t, size_t begin, size_t end)
     {
       std::vector<uint32_t> seen;
+      std::vector<uint32_t> stamp(n, static_cast<uint32_t>(-1));
       for (size_t c = begin; c < end; ++c)
       {
         const float* box = &boxes[6 * c];
@@ -228,17 +320,20 @@ size_t OverlappingCells(const float* points, size_t stride, const uint32_t* tets
               {
                 const uint32_t m = members[i];
                 const float* other = &boxes[6 * m];
-                if (m > c && other[0] < box[3] && box[0] < other[3] && other[1] < box[4] &&
-                  box[1] < other[4] && other[2] < box[5] && box[2] < other[5])
+                if (m > c && stamp[m] != c && other[0] < box[3] && box[0] < other[3] &&
+                  other[1] < box[4] && box[1] < other[4] && other[2] < box[5] && box[2] < other[5])
                 {
+                  stamp[m] = static_cast<uint32_t>(c);
                   seen.push_back(m);
                 }
               }
             }
-        std::sort(seen.begin(), seen.end());
-        seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
         for (uint32_t m : seen)
         {
+          if (shareSoundCorner(c, m) || (planes && (outsideFace(c, m) || outsideFace(m, c))))
+          {
+            continue;
+          }
           Corners b;
           for (int j = 0; j < 4; ++j)
           {

@@ -5,7 +5,8 @@
 // a face of the other. Touching pairs (a shared face, edge or corner) are
 // apart. OverlappingCells: none on a valid jittered grid; after one interior
 // node is pushed through the opposite face of a cell around it, exactly the
-// cells the all-pairs TetsOverlap finds (so the grid of boxes misses none).
+// cells the all-pairs TetsOverlap finds (so the grid of boxes misses none),
+// also when the cells' half-spaces are given (the mapper's faster way).
 #include "ppiOverlap.h"
 #include "ppiJitteredGrid.h"
 
@@ -183,6 +184,12 @@ int main()
     }
   }
   const size_t found = ppi::OverlappingCells(pts.data(), 4, tets.data(), n, marked);
+  // with the cells' half-spaces (the mapper's way): the same cells
+  std::vector<float> centroids, planes;
+  std::vector<double> spheres;
+  ppi_test::CellGeometry(pts, tets, centroids, planes, spheres);
+  std::vector<uint8_t> markedPlanes;
+  const size_t foundPlanes = ppi::OverlappingCells(pts.data(), 4, tets.data(), n, markedPlanes, planes.data());
   size_t brute = 0;
   bool same = true;
   for (size_t c = 0; c < n; ++c)
@@ -202,6 +209,7 @@ int main()
   std::printf("one node pushed through a face: %zu of %zu cells overlap (all pairs: %zu)\n", found, n, brute);
   Check(found > 0, "an inverted cell overlaps", -1);
   Check(same && found == brute, "OverlappingCells finds what all pairs find", -1);
+  Check(markedPlanes == marked && foundPlanes == found, "OverlappingCells with half-spaces: the same cells", -1);
   std::printf("%s (%d failures)\n", failures ? "FAILED" : "passed", failures);
   return failures ? 1 : 0;
 }
