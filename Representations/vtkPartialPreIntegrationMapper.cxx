@@ -79,6 +79,7 @@ void vtkPartialPreIntegrationMapper::ShallowCopy(vtkAbstractMapper* mapper)
   this->SetSplitAtTransferFunctionNodes(from->SplitAtTransferFunctionNodes);
   this->SetMaximumPiecesPerCell(from->MaximumPiecesPerCell);
   this->SetDepthSortMode(from->DepthSortMode);
+  this->SetPerPixelOverlaps(from->PerPixelOverlaps);
   this->SetAttenuationConvention(from->AttenuationConvention);
   this->SetIsosurfacesInVolume(from->IsosurfacesInVolume);
   this->SetIsosurfaceOpacity(from->IsosurfaceOpacity);

@@ -585,7 +585,8 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
       if (std::any_of(this->Neighbors.begin(), this->Neighbors.end(), [](int32_t m) { return m <= -2; }))
       {
         this->OverlapCount =
-          ppi::OverlappingCells(this->Points.data(), 4, this->Tets.data(), ncells, this->Overlapping);
+          ppi::OverlappingCells(this->Points.data(), 4, this->Tets.data(), ncells, this->Overlapping,
+            this->Planes.data());
       }
       this->OverlapSearched = true;
     }

@@ -277,6 +277,13 @@ int Run(const Options& o)
   }
   say("first frame: %.1f ms (%lld cells drawn, %dx%d)\n", first,
     static_cast<long long>(mapper->GetNumberOfCellsRendered()), o.Width, o.Height);
+  if (mapper->GetLastRenderOverlappingCells() > 0)
+  {
+    const long long listed = static_cast<long long>(mapper->GetLastRenderListFragments());
+    say("overlapping cells: %lld, %s (%lld fragments listed)\n",
+      static_cast<long long>(mapper->GetLastRenderOverlappingCells()),
+      listed > 0 ? "their pixels composited per pixel" : "in the order alone (no OpenGL 4.3)", listed);
+  }
   if (o.Frames > 0)
   {
     std::vector<double> times;

@@ -148,6 +148,16 @@ const std::vector<MapperOption>& MapperOptions()
           throw UsageError{ flag + " must be topological, power or centroid, not '" + v + "'" };
         }
       } },
+    { "--per-pixel-overlaps", "on|off",
+      "where cells overlap (inverted cells), composite per pixel (default on; topological only)",
+      [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v)
+      {
+        if (v != "on" && v != "off")
+        {
+          throw UsageError{ flag + " must be on or off, not '" + v + "'" };
+        }
+        m->SetPerPixelOverlaps(v == "on");
+      } },
     { "--psi-table", "N", "Psi table size N x N, 2..4096 (default 512)",
       [](vtkPartialPreIntegrationMapper* m, const std::string& flag, const std::string& v)
       { m->SetPsiTableSize(Integer(flag, v, 2, 4096)); } },
