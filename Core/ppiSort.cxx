@@ -441,6 +441,7 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     // boundary faces rays leave through before those behind them they re-enter through
     const bool pairs = this->BoundaryCells == n && n > 0 &&
       this->BoundaryPairs(planes, n, eye, direction, perspective, foldedFaces);
+    this->PairsGivenUp = this->BoundaryCells == n && n > 0 && !pairs;
     // Kahn's algorithm, the free cell first in priority order first. Free cells
     // ahead of the scan position are only flagged (the scan finds them); a heap
     // holds just those freed behind it. When the priority order is nearly
@@ -531,10 +532,12 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     }
     return cycles;
   };
+  this->PairsGivenUp = false;
   size_t cycles = attempt(true);
   if (folded && cycles > 0 && this->BoundaryCells == n) // folded faces are boundary faces
   {
     this->Alternative.swap(order);
+    const bool givenUp = this->PairsGivenUp;
     const size_t without = attempt(false);
     if (without < cycles)
     {
@@ -543,6 +546,7 @@ size_t DepthSorter::SortTopological(const float* points, const uint32_t* tets, c
     else
     {
       order.swap(this->Alternative);
+      this->PairsGivenUp = givenUp;
     }
   }
   return cycles;

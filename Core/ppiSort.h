@@ -97,6 +97,10 @@ public:
    */
   void SetMesh(const float* points, size_t stride, const uint32_t* tets, const double* spheres,
     const int32_t* neighbors, size_t n);
+  /// Whether the last SortTopological ordered a non-convex mesh without its boundary pairs
+  /// (its boundary faces overlapped too deep on the screen): the runs a ray makes are then
+  /// ordered by the priority alone.
+  bool LastPairsGivenUp() const { return this->PairsGivenUp; }
   /// What SetMesh found.
   bool MeshConvex() const { return this->BoundaryCells == 0; }
   bool MeshDelaunay() const { return this->Delaunay; }
@@ -117,6 +121,7 @@ private:
   size_t MeshCells = 0;             // the mesh SetMesh saw
   bool Delaunay = false;
   bool Folded = false; // some cells are folded over their neighbours (TetNeighbors)
+  bool PairsGivenUp = false; // the last SortTopological's (LastPairsGivenUp)
   // per view: projected boundary faces, their bins, and the pairs' cells:
   // cell c is drawn before After[AfterStart[c]..AfterStart[c + 1])
   struct Flat // a face on the screen: up to 4 corners (perspective: its part in front of the eye)

@@ -593,6 +593,10 @@ void vtkPartialPreIntegrationMapper::Internals::Sort(Mapper* self, const Frame& 
     self->LastSortCycles = static_cast<vtkIdType>(this->Sorter.SortTopological(this->Points.data(),
       this->Tets.data(), this->Planes.data(), this->Neighbors.data(), this->Centroids.data(),
       this->Spheres.data(), ncells, eye, dir, perspective, this->Order));
+    // where cells overlap and the order also broke cycles or went without its boundary
+    // pairs, it may be wrong on rays through no overlap too: every pixel keeps a list
+    this->ListEveryPixel = this->OverlapCount > 0 &&
+      (self->LastSortCycles > 0 || this->Sorter.LastPairsGivenUp());
   }
   else if (self->DepthSortMode == Mapper::POWER_DISTANCE)
   {

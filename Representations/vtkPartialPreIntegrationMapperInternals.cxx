@@ -613,7 +613,14 @@ void vtkPartialPreIntegrationMapper::Internals::DrawCells(
         prog->SetUniformi("listWidth", width);
         prog->SetUniformi("listCapacity", static_cast<int>(this->Lists.Capacity));
         prog->SetUniformi("listPass", 0);
-        draw(this->OverlapPieceTB, this->OverlapPieces.size());
+        if (this->ListEveryPixel)
+        {
+          draw(this->PieceTB, this->Pieces.size());
+        }
+        else
+        {
+          draw(this->OverlapPieceTB, this->OverlapPieces.size());
+        }
         this->ListPass(self, win, 0, width, height);
         this->Lists.Bind(static_cast<GLuint>(prog->GetHandle()));
         prog->SetUniformi("listPass", 1);

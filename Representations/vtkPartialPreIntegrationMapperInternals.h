@@ -164,6 +164,7 @@ public:
   std::vector<uint8_t> Overlapping;
   size_t OverlapCount = 0;
   bool OverlapSearched = false; // since the mesh changed (the search waits for PerPixelOverlaps)
+  bool ListEveryPixel = false;  // this order broke cycles or went without boundary pairs too
   std::vector<uint32_t> OverlapPieces;
   // what Order and Pieces were made for: reused while the view and the data stay the same
   // (NaN: nothing made yet; NaN never compares equal, no allocation per frame)

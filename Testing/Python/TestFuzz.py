@@ -3,7 +3,7 @@ cameras (some inside the mesh, some parallel), integration modes and
 attenuation conventions, one check per scene. Two cases in three are Delaunay
 meshes; one in six is a Delaunay mesh with a random 30% of its cells removed
 (holes, pockets, pieces: rays leave it and re-enter), one in six a small
-folded thin shell (ppi_scenes.folded_shell, U or S; half of them with 5% of
+folded thin shell (ppi_scenes.folded_shell, U or S; half of them with 20% of
 their interior nodes pushed through the next layer: inverted, overlapping
 cells, which the mapper composites per pixel). Each render must report
 no error (the mapper reports any OpenGL error), give no NaN/Inf pixel, and
@@ -43,7 +43,7 @@ def folded(like, seed):
                           nw=int(rng.integers(1, 3)), gap=float(rng.uniform(0.005, 0.05)),
                           width=float(rng.uniform(0.2, 1.0)), arm=float(rng.uniform(0.3, 1.0)),
                           seed=int(rng.integers(1 << 30)),
-                          inverted=float(rng.choice([0.0, 0.05])))  # half with inverted cells
+                          inverted=float(rng.choice([0.0, 0.2])))  # half with inverted cells
     b = like.GetBounds()
     points = S.vtk_to_numpy(grid.GetPoints().GetData())
     points *= (b[1] - b[0]) / max(np.ptp(points, axis=0).max(), 1e-30)
