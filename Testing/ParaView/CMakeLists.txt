@@ -64,6 +64,9 @@ ppi_add_paraview_test(TestParaViewState "${PPI_PVPYTHON}" TestParaViewState.py
 ppi_add_paraview_test(TestParaViewCellTypes "${PPI_PVPYTHON}" TestParaViewCellTypes.py
   "$<TARGET_FILE:PartialPreIntegration>" "${ppi_pv_temp}")
 
+ppi_add_paraview_test(TestParaViewDeformedMesh "${PPI_PVPYTHON}" TestParaViewDeformedMesh.py
+  "$<TARGET_FILE:PartialPreIntegration>" "${PPI_DATA_DIR}" "${ppi_pv_temp}")
+
 # one case per ctest (the cases of TestParaViewBadInput.py)
 foreach (case IN ITEMS IntegrationMode PsiTableSize OtherMapper NoScalars EmptyGrid TrianglesOnly
     ColouredTriangles PolygonalData)
