@@ -13,7 +13,9 @@ reference's per-ray order on every ray), rms there, pixels over 1/1024 there;
 and a third for the entry ties: max, pixels over 1/1024. Meshes: the folded
 shells (U, S, with and without inverted cells), the generated meshes
 (random_mesh also with 30% and 70% of its cells removed at random) and the
-real datasets.
+real datasets (every one of ../shared/data: Blunt Fin, combustor, SPX,
+disk_out_ref, tetraMesh.vtk, ironProt.vtk as VTK's TestProjectedTetrahedra
+thresholds it, can.vtu by its two arrays).
 
     . build/env.sh
     xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 Benchmarks/bench_orders.py \
@@ -60,10 +62,18 @@ def meshes(data):
             if name in ("bluntfin", "combustor", "spx", "disk_out_ref")}
     for name, (build, prop, (az, el, dolly)) in real.items():
         out.append((name, build, prop, [(az, el, dolly), (az + 110, el - 40, dolly), (az + 200, el + 35, dolly)]))
+    # VTK's tiny test mesh as ParaView first shows it, and the thresholded iron
+    # protein of VTK's TestProjectedTetrahedra with that test's transfer function
+    import bench_paraview_defaults as D
+    if os.path.exists(os.path.join(data, "tetraMesh.vtk")):
+        out.append(("tetraMesh.vtk", lambda: D.vtu(data, "tetraMesh.vtk"),
+                    lambda: S.paraview_default_property(D.vtu(data, "tetraMesh.vtk"), "scalars"), D.VIEWS))
+    if os.path.exists(os.path.join(data, "ironProt.vtk")):
+        out.append(("ironProt.vtk", lambda: iron_protein(data), iron_property,
+                    [(20, 10, 1.5), (130, -30, 1.5), (220, 45, 1.5)]))
     # a crushed can (339 of 28800 cells inverted) as ParaView first shows it:
     # the first array and the first vector by Magnitude, Cool to Warm
     if os.path.exists(os.path.join(data, "can.vtu")):
-        import bench_paraview_defaults as D
         def can(array):
             grid = D.vtu(data, "can.vtu")
             grid.GetPointData().SetActiveScalars(array)
@@ -72,6 +82,40 @@ def meshes(data):
             out.append(("can.vtu, %s" % array, lambda a=array: can(a),
                         lambda a=array: S.paraview_default_property(can(a), a), D.VIEWS))
     return out
+
+
+def iron_protein(data):
+    """VTK's TestProjectedTetrahedra pipeline: the scalars above 80, tetrahedralized."""
+    reader = vtk.vtkStructuredPointsReader()
+    reader.SetFileName(os.path.join(data, "ironProt.vtk"))
+    threshold = vtk.vtkThreshold()
+    threshold.SetInputConnection(reader.GetOutputPort())
+    threshold.SetUpperThreshold(80)  # THRESHOLD_UPPER keeps values >= the upper threshold
+    threshold.SetThresholdFunction(vtk.vtkThreshold.THRESHOLD_UPPER)
+    threshold.AllScalarsOff()
+    tets = vtk.vtkDataSetTriangleFilter()
+    tets.SetInputConnection(threshold.GetOutputPort())
+    tets.Update()
+    grid = vtk.vtkUnstructuredGrid()
+    grid.DeepCopy(tets.GetOutput())
+    return grid
+
+
+def iron_property():
+    """TestProjectedTetrahedra's: opacity (80, 0) (120, 0.2) (255, 0.2), colours 80 black,
+    120 blue, 160 red, 200 green, 255 cyan, unit distance 1."""
+    prop = vtk.vtkVolumeProperty()
+    opacity = vtk.vtkPiecewiseFunction()
+    for x, a in ((80, 0.0), (120, 0.2), (255, 0.2)):
+        opacity.AddPoint(x, a)
+    color = vtk.vtkColorTransferFunction()
+    for x, r, g, b in ((80, 0, 0, 0), (120, 0, 0, 1), (160, 1, 0, 0), (200, 0, 1, 0), (255, 0, 1, 1)):
+        color.AddRGBPoint(x, r, g, b)
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(1.0)
+    prop.SetInterpolationTypeToLinear()
+    return prop
 
 
 def interior(mask):
