@@ -2,7 +2,7 @@
 # VTK-free maths core (Core/) is a static library linked into it and into the
 # tests.
 set(shader_sources)
-foreach (shader IN ITEMS ppiTetraVS ppiTetraGS ppiTetraFS ppiCompositeFS ppiPeelCompositeFS ppiListResolveCS)
+foreach (shader IN ITEMS ppiTetraVS ppiTetraGS ppiTetraFS ppiCompositeFS ppiPeelCompositeFS ppiListNodes ppiListResolveCS)
   vtk_encode_string(
     INPUT         "${PPI_SHADER_DIR}/${shader}.glsl"
     NAME          "${shader}"

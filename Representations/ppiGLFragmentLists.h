@@ -8,7 +8,9 @@
  *
  * Heads: two counters (fragments appended, one unused) then one head per pixel: PPI_LIST_END where no
  * list is kept, else the last fragment appended (PPI_LIST_MASKED: none yet).
- * Nodes: two uvec4 per fragment (next, cell key, piece key, 0; rgba bits).
+ * Nodes: two uvec4 per fragment (next, cell key, piece key, 0; rgba bits), in
+ * one buffer bound as Blocks storage blocks (ppiListNodes.glsl): one block
+ * may hold less than a large image needs (llvmpipe: 128 MiB, 4M fragments).
  */
 #ifndef ppiGLFragmentLists_h
 #define ppiGLFragmentLists_h
@@ -17,7 +19,9 @@
 #include "vtkShaderProgram.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -32,15 +36,26 @@ struct GLFragmentLists
   std::vector<uint32_t> Empty; // the heads' start: counters 0, every head End
 
   GLuint Resolve = 0; // the compute program
+  static constexpr int Blocks = 4; // storage blocks the fragments are bound as (ppiListNodes.glsl)
 
   static bool Supported() { return glewIsSupported("GL_VERSION_4_3") != 0; }
-  /// The most fragments one storage block holds here.
-  static size_t MaximumCapacity()
+  /// The most fragments one storage block holds here (a multiple of the
+  /// binding offsets' alignment), and all Blocks.
+  static size_t PerBlock()
   {
     GLint64 bytes = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
-    return static_cast<size_t>(bytes > 0 ? bytes : 0) / 32;
+    GLint alignment = 256;
+    glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &alignment);
+    const size_t unit = std::max<size_t>(1, static_cast<size_t>(std::max(alignment, 32)) / 32);
+    size_t per = static_cast<size_t>(bytes > 0 ? bytes : 0) / 32;
+    // PPI_LIST_BLOCK (fragments): smaller blocks, so that a test's small image spans them all
+    const char* env = std::getenv("PPI_LIST_BLOCK");
+    const long smaller = env ? std::atol(env) : 0;
+    per = smaller > 0 ? std::min(per, static_cast<size_t>(smaller)) : per;
+    return per / unit * unit;
   }
+  static size_t MaximumCapacity() { return Blocks * PerBlock(); }
   /// Heads for width x height pixels, all End, and room for capacity fragments.
   void Prepare(int width, int height, size_t capacity)
   {
@@ -71,26 +86,40 @@ struct GLFragmentLists
     }
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   }
-  /// Binds both buffers to the program's blocks ppiListHeads and ppiListNodes.
+  /// Binds the heads to the program's block ppiListHeads (binding 0) and the
+  /// fragments, PerBlock at a time, to ppiListNodes0..3 (bindings 1..4; a
+  /// block past the capacity gets the first range again, never read).
   void Bind(GLuint handle)
   {
     const GLuint heads = glGetProgramResourceIndex(handle, GL_SHADER_STORAGE_BLOCK, "ppiListHeads");
-    const GLuint nodes = glGetProgramResourceIndex(handle, GL_SHADER_STORAGE_BLOCK, "ppiListNodes");
     if (heads != GL_INVALID_INDEX)
     {
       glShaderStorageBlockBinding(handle, heads, 0);
     }
-    if (nodes != GL_INVALID_INDEX)
-    {
-      glShaderStorageBlockBinding(handle, nodes, 1);
-    }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, this->Heads);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, this->Nodes);
+    const size_t per = PerBlock();
+    for (int b = 0; b < Blocks; ++b)
+    {
+      const std::string name = "ppiListNodes" + std::to_string(b);
+      const GLuint block = glGetProgramResourceIndex(handle, GL_SHADER_STORAGE_BLOCK, name.c_str());
+      if (block != GL_INVALID_INDEX)
+      {
+        glShaderStorageBlockBinding(handle, block, static_cast<GLuint>(1 + b));
+      }
+      const size_t first = b * per < this->Capacity ? b * per : 0;
+      const size_t count = std::min(per, this->Capacity - first);
+      glBindBufferRange(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(1 + b), this->Nodes,
+        static_cast<GLintptr>(32 * first), static_cast<GLsizeiptr>(32 * count));
+    }
+    glProgramUniform1ui(handle, glGetUniformLocation(handle, "listPerBlock"),
+      static_cast<GLuint>(per));
   }
   void Unbind()
   {
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, 0);
+    for (int b = 0; b <= Blocks; ++b)
+    {
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(b), 0);
+    }
   }
   /// The two counters (fragments appended, unused), after the passes so far.
   void Counts(uint32_t counts[2])

@@ -26,6 +26,7 @@
 #include "vtk_glew.h"
 
 #include "ppiCompositeFS.h"
+#include "ppiListNodes.h"
 #include "ppiListResolveCS.h"
 #include "ppiPeelCompositeFS.h"
 #include "ppiTetraFS.h"
@@ -368,6 +369,7 @@ bool vtkPartialPreIntegrationMapper::Internals::ReadyProgram(
   std::string vs = ppiTetraVS, gs = ppiTetraGS, fs = ppiTetraFS;
   vtkShaderProgram::Substitute(gs, "//PPI::Defines", defines.str());
   vtkShaderProgram::Substitute(fs, "//PPI::Defines", defines.str());
+  vtkShaderProgram::Substitute(fs, "//PPI::ListNodes", ppiListNodes);
   this->Program = win->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), gs.c_str());
   this->ProgramKey = defines.str();
   this->VAO->ShaderProgramChanged();
@@ -699,6 +701,7 @@ void vtkPartialPreIntegrationMapper::Internals::ListPass(
 {
   std::string cs = ppiListResolveCS;
   vtkShaderProgram::Substitute(cs, "//PPI::Defines", "#version 430 core\n" + ListDefines());
+  vtkShaderProgram::Substitute(cs, "//PPI::ListNodes", ppiListNodes);
   win->GetShaderCache()->ReleaseCurrentShader();
   std::string log;
   const GLuint image =

@@ -9,16 +9,7 @@
 // invocation per pixel: drawn as a quad (or a clipped triangle) the pixels
 // along the primitives' shared edge came out wrong on llvmpipe, where the sort
 // below writes to the lists.
-layout(std430) buffer ppiListHeads
-{
-  uint listCount;
-  uint listUnused;
-  uint heads[];
-};
-layout(std430) buffer ppiListNodes
-{
-  uvec4 listNodes[];
-};
+//PPI::ListNodes
 uniform int listWidth;
 uniform int listHeight;
 uniform int listStage;                          // 0: the mask from the heads, 1: composite
@@ -49,14 +40,14 @@ void main()
   uint sorted = PPI_LIST_END;
   for (uint i = head; i < PPI_LIST_MASKED;)
   {
-    uvec4 h = listNodes[2u * i];
+    uvec4 h = listLoad(i, 0u);
     float k = uintBitsToFloat(h.y);
     float pk = uintBitsToFloat(h.z);
     uint previous = PPI_LIST_END;
     uint at = sorted;
     while (at != PPI_LIST_END)
     {
-      uvec4 a = listNodes[2u * at];
+      uvec4 a = listLoad(at, 0u);
       float ak = uintBitsToFloat(a.y);
       float apk = uintBitsToFloat(a.z);
       if (ak < k || (ak == k && (apk < pk || (apk == pk && at < i))))
@@ -66,22 +57,22 @@ void main()
       previous = at;
       at = a.x;
     }
-    listNodes[2u * i].x = at;
+    listStoreNext(i, at);
     if (previous == PPI_LIST_END)
     {
       sorted = i;
     }
     else
     {
-      listNodes[2u * previous].x = i;
+      listStoreNext(previous, i);
     }
     i = h.x;
   }
   // composited back to front
   vec4 result = vec4(0.0);
-  for (uint i = sorted; i != PPI_LIST_END; i = listNodes[2u * i].x)
+  for (uint i = sorted; i != PPI_LIST_END; i = listLoad(i, 0u).x)
   {
-    vec4 c = uintBitsToFloat(listNodes[2u * i + 1u]);
+    vec4 c = uintBitsToFloat(listLoad(i, 1u));
     result = c + (1.0 - c.a) * result;
   }
   vec4 image = imageLoad(volumeImage, xy);

@@ -64,16 +64,7 @@ in vec4 faceValue;           // the second point values at x (see the geometry s
 flat in vec4 cellValue;
 #endif
 #ifdef PPI_LISTS
-layout(std430) buffer ppiListHeads
-{
-  uint listCount;
-  uint listUnused;
-  uint heads[];
-};
-layout(std430) buffer ppiListNodes
-{
-  uvec4 listNodes[];
-};
+//PPI::ListNodes
 uniform int listPass;
 uniform sampler2D listMask; // 1 where the pixel keeps a list (pass 1)
 uniform int listWidth;
@@ -450,8 +441,8 @@ void main()
       float key = -(positionVC.z + 0.5 * (cellIn + cellOut) * d.z);
       float pieceKey = -(positionVC.z + 0.5 * (tIn + tOut) * d.z);
       uint next = atomicExchange(heads[listPixel], i);
-      listNodes[2u * i] = uvec4(next, floatBitsToUint(key), floatBitsToUint(pieceKey), 0u);
-      listNodes[2u * i + 1u] = floatBitsToUint(colour);
+      listStore(i, 0u, uvec4(next, floatBitsToUint(key), floatBitsToUint(pieceKey), 0u));
+      listStore(i, 1u, floatBitsToUint(colour));
     }
     colour = vec4(0.0);
   }

@@ -42,6 +42,10 @@ set_tests_properties(BenchQuick PROPERTIES ENVIRONMENT "${ppi_python_env}" LABEL
 foreach (case IN ITEMS U S U-inverted S-inverted)
   ppi_add_python_test(TestFoldedShells.${case} TestFoldedShells.py ${case})
 endforeach ()
+# the per-pixel lists in four storage blocks (PPI_LIST_BLOCK: 60000 fragments each, so that
+# the S shell's up to 216k listed fragments fill all four; a large image does on its own)
+ppi_add_python_test(TestFoldedShells.S-inverted-blocks TestFoldedShells.py S-inverted)
+set_property(TEST TestFoldedShells.S-inverted-blocks APPEND PROPERTY ENVIRONMENT "PPI_LIST_BLOCK=60000")
 # ... and a real one, crushed with inverted cells
 ppi_add_python_test(TestFoldedShells.can TestFoldedShells.py can "${PPI_DATA_DIR}/can.vtu")
 ppi_add_python_test(TestFuzz TestFuzz.py 200)
