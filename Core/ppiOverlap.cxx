@@ -292,11 +292,20 @@ size_t OverlappingCells(const float* points, size_t stride, const uint32_t* tets
   {
     m.store(0, std::memory_order_relaxed);
   }
-  // candidates once per cell: a stamp per cell and thread block (the last cell that saw it)
-  ParallelFor(n, std::max<size_t>(2048, n / (4 * MaxThreads())), [&](size_t, size_t begin, size_t end)
+  // each pair once: tested by its lower cell, in the one bin that holds the
+  // lower corner of the two boxes' intersection (no set of cells seen; the
+  // bin of a max is the max of the bins)
+  std::vector<int> lowBin(3 * n);
+  for (size_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lowBin[3 * c + k] = bin(boxes[6 * c + k], k);
+    }
+  }
+  ParallelFor(n, 2048, [&](size_t, size_t begin, size_t end)
     {
       std::vector<uint32_t> seen;
-      std::vector<uint32_t> stamp(n, static_cast<uint32_t>(-1));
       for (size_t c = begin; c < end; ++c)
       {
         const float* box = &boxes[6 * c];
@@ -320,10 +329,11 @@ size_t OverlappingCells(const float* points, size_t stride, const uint32_t* tets
               {
                 const uint32_t m = members[i];
                 const float* other = &boxes[6 * m];
-                if (m > c && stamp[m] != c && other[0] < box[3] && box[0] < other[3] &&
-                  other[1] < box[4] && box[1] < other[4] && other[2] < box[5] && box[2] < other[5])
+                if (m > c && other[0] < box[3] && box[0] < other[3] && other[1] < box[4] &&
+                  box[1] < other[4] && other[2] < box[5] && box[2] < other[5] &&
+                  std::max(r[0], lowBin[3 * m]) == x && std::max(r[1], lowBin[3 * m + 1]) == y &&
+                  std::max(r[2], lowBin[3 * m + 2]) == z)
                 {
-                  stamp[m] = static_cast<uint32_t>(c);
                   seen.push_back(m);
                 }
               }
