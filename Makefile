@@ -45,7 +45,7 @@ SAN_ENV := ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_er
 test-sanitize: deps
 	cmake -S . -B $(BUILD)-sanitize -G Ninja -DPython3_EXECUTABLE=$(PYTHON) -DPPI_SANITIZE=ON \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPPI_WITH_PARAVIEW=OFF $(CMAKE_ARGS)
-	cmake --build $(BUILD)-sanitize --target TestPsiCore TestReferenceQuadrature TestPieceOrder TestParallelPasses PPIRenderTests
+	cmake --build $(BUILD)-sanitize --target TestPsiCore TestReferenceQuadrature TestPieceOrder TestParallelPasses TestOverlap PPIRenderTests
 	cd $(BUILD)-sanitize && $(SAN_ENV) $(XVFB) ctest --output-on-failure -L "core|render" -LE "python|ppi-render"
 
 demo: build
