@@ -30,16 +30,6 @@ import ppi_scenes as S  # noqa: E402
 MESHES = ["U inverted", "S inverted", "can.vtu, GlobalNodeId", "can.vtu, DISPL", "combustor", "spx"]
 
 
-def frame(sc, frames=5):
-    times = []
-    for k in range(frames):
-        sc.camera.Azimuth(1e-4 if k % 2 == 0 else -1e-4)
-        t = time.perf_counter()
-        sc.window.Render()
-        times.append(time.perf_counter() - t)
-    return float(np.median(times))
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size", type=int, default=256)
@@ -72,11 +62,11 @@ def main():
             view = vtk.vtkCamera()
             view.DeepCopy(sc.camera)
             for on in (True, False):
-                sc.camera.DeepCopy(view)  # the exact image's view (frame() nudges it)
+                sc.camera.DeepCopy(view)  # the exact image's view (render_timed nudges it)
                 m.SetPerPixelOverlaps(on)
                 sc.window.Render()
                 e = S.float_errors(sc.float_image(), exact, grid, sc.camera, overlap=overlap)
-                row[on] = (frame(sc), e["entry_tie_max"], max(e["max"], e["overlap_max"], e["entry_tie_max"]),
+                row[on] = (sc.render_timed()[1], e["entry_tie_max"], max(e["max"], e["overlap_max"], e["entry_tie_max"]),
                            m.GetGPUMemoryBytes() / 1e6, m.GetLastRenderOverlappingCells(), m.GetLastRenderListFragments())
             print("| %s | (%g, %g) | %d | %d | %.1f, %.1f | %.3f, %.3f | %.2f, %.2f | %.2f, %.2f |" % (
                 name, az, el, row[True][4], row[True][5], row[True][3], row[False][3], row[True][0], row[False][0],
